@@ -1,0 +1,10 @@
+#pragma once
+// Each verb of the command line lives in its own file and adds itself to
+// the application here; main.cpp calls these in order.
+#include <CLI/CLI.hpp>
+
+namespace triaxcal::cli {
+
+void add_params_verb(CLI::App& app);
+
+}  // namespace triaxcal::cli

@@ -1,0 +1,121 @@
+#pragma once
+// One contact, evaluated in a fixed, readable order (STYLE.md item 1, after
+// LAMMPS' granular_model.cpp): normal force, normal damping, the Coulomb
+// limit, tangential spring and damping, rolling moment. Particle-particle
+// and particle-wall contacts use the same law; a wall is a body with
+// infinite radius and mass that does not rotate.
+#include "engine/contact/hertz_mindlin.hpp"
+#include "engine/contact/rolling_resistance.hpp"
+#include "engine/core/vec3.hpp"
+
+namespace triaxcal::engine {
+
+enum class RollingModel { none, epsd2, cdt };
+
+// The parameters of one pair of materials, combined once (section 3).
+struct ContactCoefficients {
+  double e_star = 0.0;            // effective Young's modulus E* [Pa]
+  double g_star = 0.0;            // effective shear modulus G* [Pa]
+  double beta = 0.0;              // damping ratio from restitution (<= 0)
+  double friction = 0.0;          // Coulomb coefficient mu
+  double rolling_friction = 0.0;  // mu_r
+  RollingModel rolling = RollingModel::none;
+};
+
+// Per-contact state kept across steps and neighbour-list rebuilds.
+struct ContactHistory {
+  Vec3 shear;           // tangential spring displacement ut [m]
+  Vec3 rolling_moment;  // epsd2 spring moment on particle i [N m]
+};
+
+// Geometry and kinematics of one contact at the current step.
+struct ContactInput {
+  Vec3 normal;          // unit normal from j to i
+  double overlap;       // dn > 0 [m]
+  double r_eff;         // R* [m]
+  double m_eff;         // m* [kg]
+  double branch_i;      // centre of i to contact point [m] (its radius)
+  double branch_j;      // centre of j to contact point [m] (0 for a wall)
+  Vec3 velocity;        // v_i - v_j at the centres [m/s]
+  Vec3 omega_i;         // [rad/s]
+  Vec3 omega_j;         // [rad/s] (0 for a wall)
+};
+
+struct ContactResult {
+  Vec3 force;             // on i; -force on j [N]
+  Vec3 torque_i;          // [N m]
+  Vec3 torque_j;          // [N m]
+  double normal_force;    // kn dn - gn vn [N]
+  double normal_stiffness;  // kn [N/m], for servo gains
+};
+
+// Rotates a history vector into the plane normal to n, keeping its length
+// (the contact plane turns with the particles; LIGGGHTS rotates likewise).
+inline Vec3 rotate_into_plane(const Vec3& v, const Vec3& n) {
+  const double before = dot(v, v);
+  if (before == 0.0) return v;
+  Vec3 p = v - dot(v, n) * n;
+  const double after = dot(p, p);
+  if (after > 0.0) p *= std::sqrt(before / after);
+  return p;
+}
+
+inline ContactResult compute_contact(const ContactCoefficients& c, const ContactInput& in,
+                                     ContactHistory& history, double dt) {
+  const Vec3& n = in.normal;
+  const double root = hertz::contact_root(in.r_eff, in.overlap);
+
+  // 1. Normal: Hertz spring plus restitution damping, Fn = kn dn - gn vn.
+  const double kn = hertz::normal_stiffness(c.e_star, root);
+  const double sn = hertz::normal_modulus_sn(c.e_star, root);
+  const double gn = hertz::damping_coefficient(c.beta, sn, in.m_eff);
+  const double vn = dot(in.velocity, n);
+  const double fn = kn * in.overlap - gn * vn;
+
+  // 2. Relative velocity of the contact points, tangential part.
+  const Vec3 spin = in.branch_i * in.omega_i + in.branch_j * in.omega_j;
+  const Vec3 vc = in.velocity - cross(spin, n);
+  const Vec3 vt = vc - dot(vc, n) * n;
+
+  // 3. Tangential spring with history (Mindlin), damping, Coulomb cap.
+  const double kt = hertz::tangential_stiffness(c.g_star, root);
+  const double gt = hertz::damping_coefficient(c.beta, kt, in.m_eff);
+  history.shear = rotate_into_plane(history.shear, n) + dt * vt;
+  Vec3 ft = -kt * history.shear - gt * vt;
+  const double coulomb = c.friction * std::abs(fn);
+  const double ft_mag = norm(ft);
+  if (ft_mag > coulomb) {
+    // Sliding: the force sits on the Coulomb limit and the spring is
+    // rescaled so that kt |ut| = mu |Fn| (DESIGN.md section 3).
+    ft *= (ft_mag > 0.0 ? coulomb / ft_mag : 0.0);
+    const double s_mag = norm(history.shear);
+    if (s_mag > 0.0) history.shear *= coulomb / (kt * s_mag);
+  }
+
+  // 4. Rolling moment on i.
+  Vec3 roll;
+  if (c.rolling != RollingModel::none) {
+    const Vec3 wr = rolling::rolling_rate(in.omega_i, in.omega_j, n);
+    const double limit = rolling::limit_moment(c.rolling_friction, in.r_eff, fn);
+    if (c.rolling == RollingModel::epsd2) {
+      const double kr = rolling::epsd2_stiffness(kn, c.rolling_friction, in.r_eff);
+      history.rolling_moment = rotate_into_plane(history.rolling_moment, n);
+      roll = rolling::epsd2_moment(history.rolling_moment, wr, kr, dt, limit);
+    } else {
+      roll = rolling::cdt_moment(wr, limit);
+    }
+  }
+
+  // 5. Compose: the tangential force acts at -branch_i n from i's centre
+  // and at +branch_j n from j's (where it acts as -ft).
+  ContactResult out;
+  out.force = fn * n + ft;
+  const Vec3 n_cross_ft = cross(n, ft);
+  out.torque_i = -in.branch_i * n_cross_ft + roll;
+  out.torque_j = -in.branch_j * n_cross_ft - roll;
+  out.normal_force = fn;
+  out.normal_stiffness = kn;
+  return out;
+}
+
+}  // namespace triaxcal::engine

@@ -1,0 +1,87 @@
+#include "engine/contact/materials.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "engine/core/errors.hpp"
+#include "engine/params/parameter_table.hpp"
+
+namespace triaxcal::engine {
+
+ParticleMaterial ParticleMaterial::from_table_defaults() {
+  ParticleMaterial m;
+  m.young_modulus = default_of("material.young_modulus_MPa") * 1.0e6;
+  m.poisson_ratio = default_of("material.poisson_ratio");
+  m.sliding_friction = default_of("material.sliding_friction");
+  m.rolling_friction = default_of("material.rolling_friction");
+  m.rolling_model = rolling_model_from_name(parameter("material.rolling_model").default_choice());
+  m.restitution = default_of("material.restitution");
+  m.density = default_of("material.density_kg_m3");
+  return m;
+}
+
+namespace {
+void require(bool ok, const std::string& what) {
+  if (!ok) throw InputError(what);
+}
+}  // namespace
+
+void validate(const ParticleMaterial& m) {
+  require(m.young_modulus > 0.0 && std::isfinite(m.young_modulus),
+          "material.young_modulus must be positive");
+  require(m.poisson_ratio >= 0.0 && m.poisson_ratio < 0.5, "material.poisson_ratio must be in [0, 0.5)");
+  require(m.sliding_friction >= 0.0, "material.sliding_friction must not be negative");
+  require(m.rolling_friction >= 0.0, "material.rolling_friction must not be negative");
+  require(m.restitution > 0.0 && m.restitution <= 1.0, "material.restitution must be in (0, 1]");
+  require(m.density > 0.0 && std::isfinite(m.density), "material.density must be positive");
+}
+
+void validate(const WallMaterial& m) {
+  require(m.young_modulus > 0.0 && std::isfinite(m.young_modulus), "wall young_modulus must be positive");
+  require(m.poisson_ratio >= 0.0 && m.poisson_ratio < 0.5, "wall poisson_ratio must be in [0, 0.5)");
+  require(m.friction >= 0.0, "wall friction must not be negative");
+  require(m.rolling_friction >= 0.0, "wall rolling friction must not be negative");
+}
+
+RollingModel rolling_model_from_name(std::string_view name) {
+  if (name == "none") return RollingModel::none;
+  if (name == "epsd2") return RollingModel::epsd2;
+  if (name == "cdt") return RollingModel::cdt;
+  throw InputError("unknown rolling model '" + std::string(name) + "' (none, epsd2 or cdt)");
+}
+
+std::string_view rolling_model_name(RollingModel m) {
+  switch (m) {
+    case RollingModel::none: return "none";
+    case RollingModel::epsd2: return "epsd2";
+    case RollingModel::cdt: return "cdt";
+  }
+  return "none";
+}
+
+ContactCoefficients particle_pair_coefficients(const ParticleMaterial& m) {
+  validate(m);
+  ContactCoefficients c;
+  c.e_star = hertz::effective_young(m.young_modulus, m.poisson_ratio, m.young_modulus, m.poisson_ratio);
+  c.g_star = hertz::effective_shear(m.young_modulus, m.poisson_ratio, m.young_modulus, m.poisson_ratio);
+  c.beta = hertz::damping_beta(m.restitution);
+  c.friction = m.sliding_friction;
+  c.rolling_friction = m.rolling_friction;
+  c.rolling = m.rolling_friction > 0.0 ? m.rolling_model : RollingModel::none;
+  return c;
+}
+
+ContactCoefficients particle_wall_coefficients(const ParticleMaterial& m, const WallMaterial& w) {
+  validate(m);
+  validate(w);
+  ContactCoefficients c;
+  c.e_star = hertz::effective_young(m.young_modulus, m.poisson_ratio, w.young_modulus, w.poisson_ratio);
+  c.g_star = hertz::effective_shear(m.young_modulus, m.poisson_ratio, w.young_modulus, w.poisson_ratio);
+  c.beta = hertz::damping_beta(m.restitution);
+  c.friction = w.friction;
+  c.rolling_friction = w.rolling_friction;
+  c.rolling = w.rolling_friction > 0.0 ? m.rolling_model : RollingModel::none;
+  return c;
+}
+
+}  // namespace triaxcal::engine

@@ -1,0 +1,40 @@
+#pragma once
+// Materials in the terms a calibrator thinks in (restitution, not a damping
+// constant), combined into the coefficients of one contact pair.
+#include <string_view>
+
+#include "engine/contact/contact_law.hpp"
+
+namespace triaxcal::engine {
+
+struct ParticleMaterial {
+  double young_modulus = 1.0e8;   // [Pa]
+  double poisson_ratio = 0.25;
+  double sliding_friction = 0.5;
+  double rolling_friction = 0.0;
+  RollingModel rolling_model = RollingModel::none;
+  double restitution = 0.5;
+  double density = 2650.0;        // [kg/m³]
+
+  // Defaults of the parameter table (material.*), converted to SI.
+  static ParticleMaterial from_table_defaults();
+};
+
+struct WallMaterial {
+  double young_modulus = 1.0e8;  // [Pa]
+  double poisson_ratio = 0.25;
+  double friction = 0.0;         // sliding friction against particles
+  double rolling_friction = 0.0; // rolling friction against particles
+};
+
+// Throws InputError naming the field when a value is physically invalid.
+void validate(const ParticleMaterial& m);
+void validate(const WallMaterial& m);
+
+RollingModel rolling_model_from_name(std::string_view name);
+std::string_view rolling_model_name(RollingModel m);
+
+ContactCoefficients particle_pair_coefficients(const ParticleMaterial& m);
+ContactCoefficients particle_wall_coefficients(const ParticleMaterial& m, const WallMaterial& w);
+
+}  // namespace triaxcal::engine

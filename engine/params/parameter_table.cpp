@@ -1,0 +1,147 @@
+#include "engine/params/parameter_table.hpp"
+
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/core/errors.hpp"
+
+namespace triaxcal::engine {
+namespace {
+
+using K = ParameterKind;
+
+constexpr std::array<std::string_view, 3> kRollingModels = {"none", "epsd2", "cdt"};
+constexpr std::array<std::string_view, 2> kShapes = {"cylinder", "box"};
+constexpr std::array<std::string_view, 2> kMeasurements = {"middle_layers", "global"};
+
+// clang-format off
+constexpr std::array kTable = {
+  // --- particles ---------------------------------------------------------
+  ParameterInfo{"material.young_modulus_MPa", K::real, "MPa", 100.0, 0.01, 1.0e6,
+    "Young's modulus E of the particle material (Hertz normal stiffness)"},
+  ParameterInfo{"material.poisson_ratio", K::real, "", 0.25, 0.0, 0.49,
+    "Poisson's ratio nu of the particle material (Mindlin tangential stiffness)"},
+  ParameterInfo{"material.sliding_friction", K::real, "", 0.5, 0.0, 2.0,
+    "Coulomb sliding friction coefficient mu between particles"},
+  ParameterInfo{"material.rolling_friction", K::real, "", 0.0, 0.0, 1.0,
+    "rolling friction coefficient mu_r: the rolling moment is capped at mu_r R* |Fn|"},
+  ParameterInfo{"material.rolling_model", K::choice, "", 0.0, 0.0, 2.0,
+    "rolling resistance law: none, epsd2 (elastic-plastic spring) or cdt (constant torque)",
+    kRollingModels},
+  ParameterInfo{"material.restitution", K::real, "", 0.5, 0.01, 1.0,
+    "normal coefficient of restitution e; sets the viscous damping of a contact"},
+  ParameterInfo{"material.density_kg_m3", K::real, "kg/m^3", 2650.0, 100.0, 20000.0,
+    "particle density (Gs 2.65 for quartz sand)"},
+  // --- specimen ----------------------------------------------------------
+  ParameterInfo{"specimen.shape", K::choice, "", 0.0, 0.0, 1.0,
+    "specimen shape: cylinder (triaxial cell) or box (cuboid, for peer-engine comparisons)",
+    kShapes},
+  ParameterInfo{"specimen.diameter_mm", K::real, "mm", 39.1, 1.0, 1000.0,
+    "specimen diameter (cylinder) or side of the square cross-section (box)"},
+  ParameterInfo{"specimen.height_mm", K::real, "mm", 80.0, 1.0, 2000.0,
+    "specimen height before consolidation"},
+  ParameterInfo{"specimen.particle_count", K::integer, "", 3000.0, 10.0, 1.0e7,
+    "number of particles; the PSD is scaled up to fill the specimen with this many"},
+  ParameterInfo{"specimen.porosity", K::real, "", 0.38, 0.30, 0.60,
+    "target porosity of the prepared packing before consolidation"},
+  ParameterInfo{"specimen.psd", K::table, "mm, fraction", 0.0, 0.0, 1.0,
+    "particle size distribution: rows [diameter_mm, fraction_passing], ascending"},
+  // --- boundary ----------------------------------------------------------
+  ParameterInfo{"boundary.platen_friction", K::real, "", 0.0, 0.0, 2.0,
+    "sliding friction between particles and the platens (end restraint)"},
+  ParameterInfo{"boundary.lateral_friction", K::real, "", 0.0, 0.0, 2.0,
+    "sliding friction between particles and the lateral boundary (membrane)"},
+  ParameterInfo{"boundary.lateral_rings", K::integer, "", 1.0, 1.0, 64.0,
+    "number K of servo-controlled rings stacked along the lateral boundary (1 = rigid)"},
+  ParameterInfo{"boundary.wall_stiffness_ratio", K::real, "", 1.0, 0.01, 1000.0,
+    "Young's modulus of the walls relative to that of the particles"},
+  ParameterInfo{"boundary.wall_poisson_ratio", K::real, "", 0.25, 0.0, 0.49,
+    "Poisson's ratio of the walls"},
+  ParameterInfo{"boundary.servo_relaxation", K::real, "", 0.05, 1.0e-4, 1.0,
+    "fraction of the wall's force error corrected per step, given the contact stiffness on it"},
+  ParameterInfo{"boundary.servo_max_speed_m_s", K::real, "m/s", 0.2, 1.0e-6, 10.0,
+    "upper bound on the speed of a servo-controlled wall"},
+  // --- test protocol -----------------------------------------------------
+  ParameterInfo{"test.confining_pressure_kPa", K::real, "kPa", 100.0, 1.0, 1.0e5,
+    "confining pressure sigma3 held on the lateral boundary"},
+  ParameterInfo{"test.axial_strain_rate_per_s", K::real, "1/s", 1.0, 1.0e-6, 100.0,
+    "axial strain rate of the drained shear phase"},
+  ParameterInfo{"test.final_axial_strain", K::real, "", 0.15, 1.0e-4, 0.5,
+    "axial strain at which the shear phase ends"},
+  ParameterInfo{"test.measurement", K::choice, "", 0.0, 0.0, 1.0,
+    "strains reported: middle_layers (image-analogue, DESIGN.md section 5) or global",
+    kMeasurements},
+  // --- numerics ----------------------------------------------------------
+  ParameterInfo{"run.seed", K::integer, "", 1.0, 0.0, 2147483647.0,
+    "seed of the packing generator; different seeds give different packings"},
+  ParameterInfo{"run.threads", K::integer, "", 1.0, 1.0, 256.0,
+    "OpenMP threads inside one run (results are identical for any count)"},
+  ParameterInfo{"run.timestep_fraction", K::real, "", 0.2, 0.01, 0.5,
+    "time step as a fraction of the Rayleigh time step"},
+  ParameterInfo{"run.neighbor_skin_fraction", K::real, "", 0.4, 0.01, 2.0,
+    "Verlet skin as a fraction of the smallest particle radius"},
+  ParameterInfo{"run.local_damping", K::real, "", 0.0, 0.0, 0.9,
+    "non-viscous local damping coefficient (YADE style); 0 = off"},
+  ParameterInfo{"run.gravity_m_s2", K::real, "m/s^2", 0.0, 0.0, 100.0,
+    "gravitational acceleration along -z (off in the triaxial cell)"},
+};
+// clang-format on
+
+}  // namespace
+
+std::span<const ParameterInfo> parameter_table() { return kTable; }
+
+std::optional<ParameterInfo> find_parameter(std::string_view key) {
+  for (const auto& p : kTable)
+    if (p.key == key) return p;
+  return std::nullopt;
+}
+
+const ParameterInfo& parameter(std::string_view key) {
+  for (const auto& p : kTable)
+    if (p.key == key) return p;
+  throw std::logic_error("undeclared parameter: " + std::string(key));
+}
+
+double default_of(std::string_view key) { return parameter(key).default_value; }
+
+void check_in_range(const ParameterInfo& info, double value, std::string_view where) {
+  std::ostringstream msg;
+  const std::string prefix = where.empty() ? std::string() : std::string(where) + ": ";
+  if (!std::isfinite(value)) {
+    msg << prefix << info.key << " = " << value << " is not a finite number";
+    throw InputError(msg.str());
+  }
+  if (info.kind == ParameterKind::integer && std::floor(value) != value) {
+    msg << prefix << info.key << " = " << value << " must be a whole number";
+    throw InputError(msg.str());
+  }
+  if (value < info.min || value > info.max) {
+    msg << prefix << info.key << " = " << value << " is outside its valid range [" << info.min
+        << ", " << info.max << "]" << (info.unit.empty() ? "" : " ") << info.unit << " ("
+        << info.meaning << ")";
+    throw InputError(msg.str());
+  }
+}
+
+std::string parameter_table_markdown() {
+  std::ostringstream out;
+  out << "| key | unit | default | range | meaning |\n|---|---|---|---|---|\n";
+  for (const auto& p : kTable) {
+    out << "| `" << p.key << "` | " << p.unit << " | ";
+    if (p.kind == ParameterKind::choice) {
+      out << p.default_choice() << " | ";
+      for (std::size_t i = 0; i < p.choices.size(); ++i) out << (i ? ", " : "") << p.choices[i];
+    } else if (p.kind == ParameterKind::table) {
+      out << "(required) | rows";
+    } else {
+      out << p.default_value << " | [" << p.min << ", " << p.max << "]";
+    }
+    out << " | " << p.meaning << " |\n";
+  }
+  return out.str();
+}
+
+}  // namespace triaxcal::engine

@@ -1,0 +1,57 @@
+#pragma once
+// The one declaration of every parameter a triaxial test takes: key, unit,
+// default, valid range and meaning (STYLE.md "declare each parameter once").
+// The spec parser, the design parser, validation, the docs and the study
+// layer all read this table; nothing else may restate a default or a range.
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+namespace triaxcal::engine {
+
+enum class ParameterKind {
+  real,     // a floating-point number within [min, max]
+  integer,  // a whole number within [min, max]
+  choice,   // one of `choices`
+  table,    // an array of rows (e.g. the particle size distribution)
+};
+
+struct ParameterInfo {
+  std::string_view key;       // "section.name", units in the name (spec keys)
+  ParameterKind kind;
+  std::string_view unit;      // "" when dimensionless
+  double default_value;       // for choice: index into choices
+  double min;                 // inclusive
+  double max;                 // inclusive
+  std::string_view meaning;   // one line, for docs and error messages
+  std::span<const std::string_view> choices = {};
+
+  [[nodiscard]] bool numeric() const {
+    return kind == ParameterKind::real || kind == ParameterKind::integer;
+  }
+  [[nodiscard]] std::string_view default_choice() const {
+    return choices[static_cast<std::size_t>(default_value)];
+  }
+};
+
+// All declared parameters, in documentation order.
+std::span<const ParameterInfo> parameter_table();
+
+// The entry for `key`, or nullopt when no such parameter is declared.
+std::optional<ParameterInfo> find_parameter(std::string_view key);
+
+// The entry for `key`; throws std::logic_error for an undeclared key (a
+// programming error, not user input).
+const ParameterInfo& parameter(std::string_view key);
+
+// Default of a numeric parameter, by key.
+double default_of(std::string_view key);
+
+// Checks `value` against the declared range; throws InputError naming the key.
+void check_in_range(const ParameterInfo& info, double value, std::string_view where = {});
+
+// A Markdown table of every parameter (for docs/parameters.md and --help).
+std::string parameter_table_markdown();
+
+}  // namespace triaxcal::engine

@@ -1,0 +1,284 @@
+#include "engine/sim/simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/core/errors.hpp"
+#include "engine/integrate/verlet.hpp"
+#include "engine/neighbor/spatial_sort.hpp"
+
+namespace triaxcal::engine {
+
+Simulation::Simulation(Particles particles, const ContactCoefficients& particle_contact,
+                       std::vector<Wall> walls, const SimulationSettings& settings)
+    : particles_(std::move(particles)),
+      particle_contact_(particle_contact),
+      walls_(std::move(walls)),
+      settings_(settings) {
+  if (!(settings_.time_step > 0.0)) throw InputError("time step must be positive");
+  if (!(settings_.skin > 0.0)) throw InputError("neighbour skin must be positive");
+  if (settings_.threads < 1) throw InputError("thread count must be at least 1");
+  spatial_sort(particles_);
+  refresh_forces();
+}
+
+void Simulation::refresh_forces() {
+  update_neighbors(true);
+  compute_pair_forces();
+  compute_wall_forces();
+  gather_forces();
+}
+
+void Simulation::step() {
+  {
+    ScopedStage t(timers_, Stage::first_half_kick);
+    first_half_kick();
+  }
+  {
+    ScopedStage t(timers_, Stage::neighbor_update);
+    update_neighbors(false);
+  }
+  {
+    ScopedStage t(timers_, Stage::pair_forces);
+    compute_pair_forces();
+  }
+  {
+    ScopedStage t(timers_, Stage::wall_forces);
+    compute_wall_forces();
+  }
+  {
+    ScopedStage t(timers_, Stage::gather_forces);
+    gather_forces();
+  }
+  {
+    ScopedStage t(timers_, Stage::second_half_kick);
+    second_half_kick();
+  }
+  {
+    ScopedStage t(timers_, Stage::servo_control);
+    servo_control();
+  }
+  time_ += settings_.time_step;
+  ++steps_;
+}
+
+void Simulation::first_half_kick() {
+  verlet::kick(particles_, 0.5 * settings_.time_step, settings_.threads);
+  verlet::drift(particles_, settings_.time_step, settings_.threads);
+  for (auto& w : walls_) advance(w, settings_.time_step);
+}
+
+void Simulation::update_neighbors(bool force_rebuild) {
+  const double half_skin = 0.5 * settings_.skin;
+  double wall_travel = 0.0;
+  for (const auto& w : walls_) wall_travel = std::max(wall_travel, w.travel_since_build);
+  const double moved = neighbors_.max_displacement(particles_, settings_.threads);
+  // A NaN displacement fails the comparison below too: the rebuild then
+  // finds the non-finite position and throws SimulationError.
+  if (force_rebuild || !(moved < half_skin) || wall_travel > half_skin) {
+    neighbors_.build(particles_, settings_.skin, settings_.threads);
+    wall_contacts_.build(particles_, walls_, settings_.skin, settings_.threads);
+  }
+}
+
+void Simulation::compute_pair_forces() {
+  const Particles& p = particles_;
+  const auto& offset = neighbors_.offset();
+  const auto& partner = neighbors_.partner();
+  auto& history = neighbors_.history();
+  pair_force_.resize(partner.size());
+  const std::size_t n = p.size();
+  const double dt = settings_.time_step;
+  const ContactCoefficients c = particle_contact_;
+
+#pragma omp parallel for num_threads(settings_.threads) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i];
+    for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) {
+      const std::uint32_t j = partner[k];
+      const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
+      const double rsum = ri + p.radius[j];
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      if (d2 >= rsum * rsum) {
+        history[k] = {};  // contact lost: the springs are released
+        pair_force_[k] = {};
+        continue;
+      }
+      const double d = std::sqrt(d2);
+      const double inv_d = 1.0 / d;
+      ContactInput in;
+      in.normal = {dx * inv_d, dy * inv_d, dz * inv_d};
+      in.overlap = rsum - d;
+      in.r_eff = hertz::effective_radius(ri, p.radius[j]);
+      in.m_eff = hertz::effective_mass_from_inverse(p.inv_mass[i], p.inv_mass[j]);
+      in.branch_i = ri;
+      in.branch_j = p.radius[j];
+      in.velocity = {p.vx[i] - p.vx[j], p.vy[i] - p.vy[j], p.vz[i] - p.vz[j]};
+      in.omega_i = p.omega(i);
+      in.omega_j = p.omega(j);
+      const ContactResult r = compute_contact(c, in, history[k], dt);
+      pair_force_[k] = {r.force, r.torque_i, r.torque_j};
+    }
+  }
+}
+
+void Simulation::compute_wall_forces() {
+  const Particles& p = particles_;
+  auto& entries = wall_contacts_.entries();
+  const std::size_t ne = entries.size();
+  wall_force_.resize(ne);
+  wall_normal_force_.resize(ne);
+  wall_stiffness_.resize(ne);
+  const double dt = settings_.time_step;
+
+#pragma omp parallel for num_threads(settings_.threads) schedule(static)
+  for (std::size_t e = 0; e < ne; ++e) {
+    auto& entry = entries[e];
+    const std::size_t i = entry.particle;
+    const Wall& w = walls_[entry.wall];
+    const SurfacePoint sp = surface_point(w.geometry, p.position(i));
+    const double overlap = p.radius[i] - sp.distance;
+    if (!sp.active || overlap <= 0.0) {
+      entry.history = {};
+      wall_force_[e] = {};
+      wall_normal_force_[e] = 0.0;
+      wall_stiffness_[e] = 0.0;
+      continue;
+    }
+    ContactInput in;
+    in.normal = sp.normal;
+    in.overlap = overlap;
+    in.r_eff = p.radius[i];                // wall radius infinite
+    in.m_eff = 1.0 / p.inv_mass[i];        // wall mass infinite
+    in.branch_i = p.radius[i];
+    in.branch_j = 0.0;
+    in.velocity = p.velocity(i) - surface_velocity(w, sp.normal);
+    in.omega_i = p.omega(i);
+    in.omega_j = {};
+    const ContactResult r = compute_contact(w.coefficients, in, entry.history, dt);
+    wall_force_[e] = {r.force, r.torque_i, {}};
+    wall_normal_force_[e] = r.normal_force;
+    wall_stiffness_[e] = r.normal_stiffness;
+  }
+}
+
+void Simulation::gather_forces() {
+  Particles& p = particles_;
+  const auto& offset = neighbors_.offset();
+  const auto& roff = neighbors_.reverse_offset();
+  const auto& rpair = neighbors_.reverse_pair();
+  const std::size_t n = p.size();
+  const Vec3 g = settings_.gravity;
+
+#pragma omp parallel for num_threads(settings_.threads) schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double m = 1.0 / p.inv_mass[i];
+    Vec3 f = m * g;
+    Vec3 t;
+    for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) {
+      f += pair_force_[k].force;
+      t += pair_force_[k].torque_i;
+    }
+    for (std::uint32_t r = roff[i]; r < roff[i + 1]; ++r) {
+      const PairForce& pf = pair_force_[rpair[r]];
+      f -= pf.force;
+      t += pf.torque_j;
+    }
+    p.fx[i] = f.x; p.fy[i] = f.y; p.fz[i] = f.z;
+    p.tx[i] = t.x; p.ty[i] = t.y; p.tz[i] = t.z;
+  }
+
+  // Wall contacts: few, summed serially in list order (deterministic).
+  for (auto& w : walls_) {
+    w.force = {};
+    w.normal_force = 0.0;
+    w.stiffness = 0.0;
+    w.contacts = 0;
+  }
+  const auto& entries = wall_contacts_.entries();
+  for (std::size_t e = 0; e < entries.size(); ++e) {
+    if (wall_stiffness_[e] == 0.0) continue;
+    const std::size_t i = entries[e].particle;
+    const PairForce& wf = wall_force_[e];
+    p.fx[i] += wf.force.x; p.fy[i] += wf.force.y; p.fz[i] += wf.force.z;
+    p.tx[i] += wf.torque_i.x; p.ty[i] += wf.torque_i.y; p.tz[i] += wf.torque_i.z;
+    Wall& w = walls_[entries[e].wall];
+    w.force -= wf.force;
+    w.normal_force += wall_normal_force_[e];
+    w.stiffness += wall_stiffness_[e];
+    ++w.contacts;
+  }
+
+  if (settings_.local_damping > 0.0) verlet::local_damping(p, settings_.local_damping, settings_.threads);
+}
+
+void Simulation::second_half_kick() {
+  verlet::kick(particles_, 0.5 * settings_.time_step, settings_.threads);
+}
+
+void Simulation::servo_control() {
+  for (const WallServo& s : servos_) {
+    Wall& w = walls_.at(s.wall);
+    const double away = servo_speed(w.normal_force, s.target_stress * s.area, w.stiffness,
+                                    settings_.time_step, settings_.servo);
+    if (const auto* plane = std::get_if<PlaneGeometry>(&w.geometry))
+      w.velocity = -away * plane->normal;
+    else
+      w.radial_velocity = away;
+  }
+}
+
+std::size_t Simulation::contact_count() const {
+  std::size_t c = 0;
+  const Particles& p = particles_;
+  const auto& offset = neighbors_.offset();
+  const auto& partner = neighbors_.partner();
+  for (std::size_t i = 0; i + 1 < offset.size(); ++i)
+    for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) {
+      const std::uint32_t j = partner[k];
+      const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+      const double rs = p.radius[i] + p.radius[j];
+      c += dx * dx + dy * dy + dz * dz < rs * rs;
+    }
+  return c;
+}
+
+EnergyBudget Simulation::energy() const {
+  EnergyBudget e;
+  const Particles& p = particles_;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double m = 1.0 / p.inv_mass[i], inertia = 1.0 / p.inv_inertia[i];
+    e.kinetic += 0.5 * m * dot(p.velocity(i), p.velocity(i)) +
+                 0.5 * inertia * dot(p.omega(i), p.omega(i));
+    e.gravitational -= m * dot(settings_.gravity, p.position(i));
+  }
+  const auto& offset = neighbors_.offset();
+  const auto& partner = neighbors_.partner();
+  const auto& history = neighbors_.history();
+  const ContactCoefficients& c = particle_contact_;
+  for (std::size_t i = 0; i + 1 < offset.size(); ++i)
+    for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) {
+      const std::uint32_t j = partner[k];
+      const double d = norm(p.position(i) - p.position(j));
+      const double overlap = p.radius[i] + p.radius[j] - d;
+      if (overlap <= 0.0) continue;
+      const double r_eff = hertz::effective_radius(p.radius[i], p.radius[j]);
+      const double kt = hertz::tangential_stiffness(c.g_star, hertz::contact_root(r_eff, overlap));
+      e.elastic += hertz::elastic_energy(c.e_star, r_eff, overlap) +
+                   0.5 * kt * dot(history[k].shear, history[k].shear);
+    }
+  for (const auto& entry : wall_contacts_.entries()) {
+    const Wall& w = walls_[entry.wall];
+    const std::size_t i = entry.particle;
+    const SurfacePoint sp = surface_point(w.geometry, p.position(i));
+    const double overlap = p.radius[i] - sp.distance;
+    if (!sp.active || overlap <= 0.0) continue;
+    const double kt = hertz::tangential_stiffness(w.coefficients.g_star,
+                                                  hertz::contact_root(p.radius[i], overlap));
+    e.elastic += hertz::elastic_energy(w.coefficients.e_star, p.radius[i], overlap) +
+                 0.5 * kt * dot(entry.history.shear, entry.history.shear);
+  }
+  return e;
+}
+
+}  // namespace triaxcal::engine

@@ -1,0 +1,109 @@
+#pragma once
+// One DEM simulation: particles, walls and the time step as a list of
+// named stages (STYLE.md item 2). The engine's only state lives here; a
+// run is a pure function of what the constructor is given.
+//
+// Determinism: every contact writes its result to its own slot, and each
+// particle then sums its contacts in a fixed order (by pair index), so the
+// result is bitwise identical for any thread count, not only a fixed one.
+#include <cstdint>
+#include <vector>
+
+#include "engine/contact/contact_law.hpp"
+#include "engine/core/particles.hpp"
+#include "engine/neighbor/neighbor_list.hpp"
+#include "engine/sim/stage_timers.hpp"
+#include "engine/walls/servo.hpp"
+#include "engine/walls/wall.hpp"
+#include "engine/walls/wall_contacts.hpp"
+
+namespace triaxcal::engine {
+
+struct SimulationSettings {
+  double time_step = 0.0;      // [s]
+  double skin = 0.0;           // Verlet skin [m]
+  int threads = 1;             // OpenMP threads in this run
+  double local_damping = 0.0;  // YADE-style non-viscous damping coefficient
+  Vec3 gravity;                // [m/s²]
+  ServoSettings servo{0.05, 0.2};
+};
+
+// A wall held at a target stress: the servo stage sets its velocity.
+struct WallServo {
+  std::size_t wall = 0;
+  double target_stress = 0.0;  // compressive positive [Pa]
+  double area = 0.0;           // loaded area, kept current by the protocol [m²]
+};
+
+struct EnergyBudget {
+  double kinetic = 0.0;        // translational + rotational [J]
+  double elastic = 0.0;        // Hertz normal + tangential springs [J]
+  double gravitational = 0.0;  // m g·(-x) relative to the origin [J]
+  [[nodiscard]] double total() const { return kinetic + elastic + gravitational; }
+};
+
+class Simulation {
+ public:
+  Simulation(Particles particles, const ContactCoefficients& particle_contact,
+             std::vector<Wall> walls, const SimulationSettings& settings);
+
+  // One time step: the stages of StageTimers, in the order listed there.
+  void step();
+  void run(std::uint64_t steps) {
+    for (std::uint64_t s = 0; s < steps; ++s) step();
+  }
+
+  [[nodiscard]] Particles& particles() { return particles_; }
+  [[nodiscard]] const Particles& particles() const { return particles_; }
+  [[nodiscard]] std::vector<Wall>& walls() { return walls_; }
+  [[nodiscard]] const std::vector<Wall>& walls() const { return walls_; }
+  [[nodiscard]] std::vector<WallServo>& servos() { return servos_; }
+  [[nodiscard]] const SimulationSettings& settings() const { return settings_; }
+  [[nodiscard]] ContactCoefficients& particle_contact() { return particle_contact_; }
+
+  [[nodiscard]] double time() const { return time_; }
+  [[nodiscard]] std::uint64_t steps_done() const { return steps_; }
+  [[nodiscard]] const StageTimers& timers() const { return timers_; }
+  [[nodiscard]] std::uint64_t neighbor_builds() const { return neighbors_.builds(); }
+  [[nodiscard]] std::size_t pair_count() const { return neighbors_.pair_count(); }
+  [[nodiscard]] std::size_t contact_count() const;
+
+  [[nodiscard]] EnergyBudget energy() const;
+
+  // Recomputes contact forces without advancing time (after the caller
+  // moved particles or walls by hand).
+  void refresh_forces();
+
+ private:
+  struct PairForce {
+    Vec3 force;     // on the first particle
+    Vec3 torque_i;  // on the first particle
+    Vec3 torque_j;  // on the second particle
+  };
+
+  void first_half_kick();
+  void update_neighbors(bool force_rebuild);
+  void compute_pair_forces();
+  void compute_wall_forces();
+  void gather_forces();
+  void second_half_kick();
+  void servo_control();
+
+  Particles particles_;
+  ContactCoefficients particle_contact_;
+  std::vector<Wall> walls_;
+  std::vector<WallServo> servos_;
+  SimulationSettings settings_;
+
+  NeighborList neighbors_;
+  WallContactList wall_contacts_;
+  std::vector<PairForce> pair_force_;
+  std::vector<PairForce> wall_force_;  // torque_j unused; normal force and kn below
+  std::vector<double> wall_normal_force_, wall_stiffness_;
+
+  double time_ = 0.0;
+  std::uint64_t steps_ = 0;
+  StageTimers timers_;
+};
+
+}  // namespace triaxcal::engine

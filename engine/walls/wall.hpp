@@ -1,0 +1,83 @@
+#pragma once
+// Walls behind one geometric interface (STYLE.md item 5, after
+// MercuryDPM's BaseWall::getDistanceAndNormal): each wall answers, for a
+// particle centre, the distance to its surface and the unit normal from
+// the wall towards the particle. Walls reuse the particle contact law.
+#include <string>
+#include <variant>
+
+#include "engine/contact/contact_law.hpp"
+#include "engine/core/vec3.hpp"
+
+namespace triaxcal::engine {
+
+// An infinite plane; particles live on the side the normal points to.
+struct PlaneGeometry {
+  Vec3 point;
+  Vec3 normal;  // unit
+};
+
+// The inside of a vertical cylinder (axis parallel to z through (cx, cy)),
+// acting only on particles whose centre lies in z_min <= z < z_max: one
+// ring of a stacked lateral boundary.
+struct CylinderGeometry {
+  double cx = 0.0, cy = 0.0;
+  double radius = 0.0;
+  double z_min = -INFINITY, z_max = INFINITY;
+};
+
+using WallGeometry = std::variant<PlaneGeometry, CylinderGeometry>;
+
+struct SurfacePoint {
+  double distance;  // from the particle centre to the surface (negative: behind it)
+  Vec3 normal;      // unit, from the wall towards the particle
+  bool active;      // false when the particle is outside the wall's extent
+};
+
+struct Wall {
+  std::string name;
+  WallGeometry geometry;
+  ContactCoefficients coefficients;  // particle-wall pair (wall's E, nu, friction)
+  Vec3 velocity;                     // translation speed of a plane [m/s]
+  double radial_velocity = 0.0;      // growth rate of a cylinder's radius [m/s]
+
+  // Sums over this wall's contacts at the last force evaluation.
+  Vec3 force;                   // force of the particles on the wall [N]
+  double normal_force = 0.0;    // sum of contact normal forces, compressive > 0 [N]
+  double stiffness = 0.0;       // sum of contact normal stiffnesses kn [N/m]
+  int contacts = 0;
+
+  double travel_since_build = 0.0;  // for the neighbour-list rebuild rule [m]
+};
+
+inline SurfacePoint surface_point(const WallGeometry& g, const Vec3& c) {
+  if (const auto* plane = std::get_if<PlaneGeometry>(&g)) {
+    return {dot(c - plane->point, plane->normal), plane->normal, true};
+  }
+  const auto& cyl = std::get<CylinderGeometry>(g);
+  const double dx = c.x - cyl.cx, dy = c.y - cyl.cy;
+  const double rho = std::sqrt(dx * dx + dy * dy);
+  const bool active = c.z >= cyl.z_min && c.z < cyl.z_max && rho > 0.0;
+  const Vec3 inward = rho > 0.0 ? Vec3{-dx / rho, -dy / rho, 0.0} : Vec3{1.0, 0.0, 0.0};
+  return {cyl.radius - rho, inward, active};
+}
+
+// Velocity of the wall surface where it touches a particle with normal n.
+inline Vec3 surface_velocity(const Wall& w, const Vec3& n) {
+  if (std::holds_alternative<PlaneGeometry>(w.geometry)) return w.velocity;
+  return -w.radial_velocity * n;  // n points inwards; growth moves the surface outwards
+}
+
+// Moves a wall by its velocity over dt.
+inline void advance(Wall& w, double dt) {
+  if (auto* plane = std::get_if<PlaneGeometry>(&w.geometry)) {
+    plane->point += dt * w.velocity;
+    w.travel_since_build += std::abs(dot(w.velocity, plane->normal)) * dt;
+  } else {
+    auto& cyl = std::get<CylinderGeometry>(w.geometry);
+    cyl.radius += dt * w.radial_velocity;
+    w.travel_since_build += std::abs(w.radial_velocity) * dt;
+  }
+}
+
+}  // namespace triaxcal::engine

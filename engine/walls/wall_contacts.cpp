@@ -1,0 +1,39 @@
+#include "engine/walls/wall_contacts.hpp"
+
+namespace triaxcal::engine {
+
+void WallContactList::build(const Particles& p, std::vector<Wall>& walls, double skin,
+                            int threads) {
+  const std::size_t n = p.size();
+  const std::size_t nw = walls.size();
+  // Flag candidates in parallel (deterministic: one slot per particle-wall).
+  std::vector<std::uint8_t> near(n * nw, 0);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t w = 0; w < nw; ++w) {
+      // Extents (a ring's z band) are ignored here on purpose: a particle
+      // near a ring's edge may cross into it before the next rebuild.
+      const auto sp = surface_point(walls[w].geometry, p.position(i));
+      near[i * nw + w] = sp.distance - p.radius[i] < skin;
+    }
+
+  std::vector<WallContactEntry> fresh;
+  std::size_t old = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t w = 0; w < nw; ++w) {
+      if (!near[i * nw + w]) continue;
+      WallContactEntry e{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w), {}};
+      // Old entries are in the same (particle, wall) order: merge.
+      while (old < entries_.size() &&
+             (entries_[old].particle < e.particle ||
+              (entries_[old].particle == e.particle && entries_[old].wall < e.wall)))
+        ++old;
+      if (old < entries_.size() && entries_[old].particle == e.particle && entries_[old].wall == e.wall)
+        e.history = entries_[old].history;
+      fresh.push_back(e);
+    }
+  entries_.swap(fresh);
+  for (auto& w : walls) w.travel_since_build = 0.0;
+}
+
+}  // namespace triaxcal::engine
