@@ -24,6 +24,11 @@ endif()
 # Keep floating-point contraction off so results do not depend on whether
 # the compiler fused a multiply-add somewhere (determinism across builds).
 add_compile_options(-ffp-contract=off)
+# Neither flag changes a computed value: errno is never read after sqrt,
+# and no floating-point trap is ever enabled. Both let the contact loop
+# vectorise (a sqrt that may set errno, or a division the compiler must not
+# speculate, would keep it scalar).
+add_compile_options(-fno-math-errno -fno-trapping-math)
 
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -60,7 +60,7 @@ inline Vec3 rotate_into_plane(const Vec3& v, const Vec3& n) {
   return p;
 }
 
-inline ContactResult compute_contact(const ContactCoefficients& c, const ContactInput& in,
+[[gnu::always_inline]] inline ContactResult compute_contact(const ContactCoefficients& c, const ContactInput& in,
                                      ContactHistory& history, double dt) {
   const Vec3& n = in.normal;
   const double root = hertz::contact_root(in.r_eff, in.overlap);

@@ -55,8 +55,9 @@ void NeighborList::build(const Particles& p, double skin, int threads) {
   }
   std::vector<std::uint32_t> offset(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) offset[i + 1] = offset[i] + count[i + 1];
-  std::vector<std::uint32_t> partner(offset[n]);
-  std::vector<ContactHistory> history(offset[n]);
+  const std::size_t np = offset[n];
+  std::vector<std::uint32_t> first(np), partner(np);
+  std::vector<double> sx(np, 0.0), sy(np, 0.0), sz(np, 0.0), mx(np, 0.0), my(np, 0.0), mz(np, 0.0);
 
   const bool have_old = offset_.size() == n + 1;
 #pragma omp parallel num_threads(threads)
@@ -66,19 +67,25 @@ void NeighborList::build(const Particles& p, double skin, int threads) {
     for (std::size_t i = 0; i < n; ++i) {
       collect(i, buf);
       std::copy(buf.begin(), buf.end(), partner.begin() + offset[i]);
+      std::fill(first.begin() + offset[i], first.begin() + offset[i + 1], static_cast<std::uint32_t>(i));
       if (!have_old) continue;
       // Carry history over: both ranges are sorted by partner, so merge.
       std::uint32_t a = offset_[i];
       const std::uint32_t a_end = offset_[i + 1];
       for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) {
         while (a < a_end && partner_[a] < partner[k]) ++a;
-        if (a < a_end && partner_[a] == partner[k]) history[k] = history_[a];
+        if (a < a_end && partner_[a] == partner[k]) {
+          sx[k] = sx_[a]; sy[k] = sy_[a]; sz[k] = sz_[a];
+          mx[k] = mx_[a]; my[k] = my_[a]; mz[k] = mz_[a];
+        }
       }
     }
   }
   offset_.swap(offset);
+  first_.swap(first);
   partner_.swap(partner);
-  history_.swap(history);
+  sx_.swap(sx); sy_.swap(sy); sz_.swap(sz);
+  mx_.swap(mx); my_.swap(my); mz_.swap(mz);
 
   // Reverse index: for each j, the pairs it is second in, ascending.
   rev_offset_.assign(n + 1, 0);
@@ -92,6 +99,10 @@ void NeighborList::build(const Particles& p, double skin, int threads) {
   y0_ = p.y;
   z0_ = p.z;
   ++builds_;
+}
+
+PairHistoryArrays NeighborList::history_arrays() {
+  return {sx_.data(), sy_.data(), sz_.data(), mx_.data(), my_.data(), mz_.data()};
 }
 
 double NeighborList::max_displacement(const Particles& p, int threads) const {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/contact/contact_law.hpp"
+#include "engine/contact/pair_kernel.hpp"
 #include "engine/core/particles.hpp"
 #include "engine/neighbor/cell_grid.hpp"
 
@@ -29,9 +30,14 @@ class NeighborList {
 
   // Pairs with i as first member: indices offset()[i] .. offset()[i+1].
   [[nodiscard]] const std::vector<std::uint32_t>& offset() const { return offset_; }
+  [[nodiscard]] const std::vector<std::uint32_t>& first() const { return first_; }
   [[nodiscard]] const std::vector<std::uint32_t>& partner() const { return partner_; }
-  [[nodiscard]] std::vector<ContactHistory>& history() { return history_; }
-  [[nodiscard]] const std::vector<ContactHistory>& history() const { return history_; }
+
+  // Per-pair contact history, structure of arrays (for the pair kernel).
+  [[nodiscard]] PairHistoryArrays history_arrays();
+  [[nodiscard]] ContactHistory history(std::size_t k) const {
+    return {{sx_[k], sy_[k], sz_[k]}, {mx_[k], my_[k], mz_[k]}};
+  }
 
   // Pairs with i as second member, ascending pair index:
   // reverse_pair()[reverse_offset()[i] .. reverse_offset()[i+1]].
@@ -40,8 +46,8 @@ class NeighborList {
 
  private:
   CellGrid grid_;
-  std::vector<std::uint32_t> offset_, partner_;
-  std::vector<ContactHistory> history_;
+  std::vector<std::uint32_t> offset_, first_, partner_;
+  std::vector<double> sx_, sy_, sz_, mx_, my_, mz_;
   std::vector<std::uint32_t> rev_offset_, rev_pair_;
   std::vector<double> x0_, y0_, z0_;
   std::uint64_t builds_ = 0;

@@ -83,42 +83,25 @@ void Simulation::update_neighbors(bool force_rebuild) {
 
 void Simulation::compute_pair_forces() {
   const Particles& p = particles_;
-  const auto& offset = neighbors_.offset();
-  const auto& partner = neighbors_.partner();
-  auto& history = neighbors_.history();
-  pair_force_.resize(partner.size());
-  const std::size_t n = p.size();
-  const double dt = settings_.time_step;
+  const std::size_t np = neighbors_.pair_count();
+  pair_force_.resize(np);
+  const PairKernelParticles view{p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(),
+                                 p.vy.data(), p.vz.data(), p.wx.data(), p.wy.data(),
+                                 p.wz.data(), p.radius.data(), p.inv_mass.data()};
+  const PairHistoryArrays history = neighbors_.history_arrays();
+  const PairForceArrays out = pair_force_.arrays();
+  const std::uint32_t* first = neighbors_.first().data();
+  const std::uint32_t* second = neighbors_.partner().data();
   const ContactCoefficients c = particle_contact_;
-
+  const double dt = settings_.time_step;
+  // Pairs are independent (each owns its history and output slot), so any
+  // split over threads gives the same numbers.
+  constexpr std::size_t kChunk = 1024;
+  const std::size_t chunks = (np + kChunk - 1) / kChunk;
 #pragma omp parallel for num_threads(settings_.threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double xi = p.x[i], yi = p.y[i], zi = p.z[i], ri = p.radius[i];
-    for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) {
-      const std::uint32_t j = partner[k];
-      const double dx = xi - p.x[j], dy = yi - p.y[j], dz = zi - p.z[j];
-      const double rsum = ri + p.radius[j];
-      const double d2 = dx * dx + dy * dy + dz * dz;
-      if (d2 >= rsum * rsum) {
-        history[k] = {};  // contact lost: the springs are released
-        pair_force_[k] = {};
-        continue;
-      }
-      const double d = std::sqrt(d2);
-      const double inv_d = 1.0 / d;
-      ContactInput in;
-      in.normal = {dx * inv_d, dy * inv_d, dz * inv_d};
-      in.overlap = rsum - d;
-      in.r_eff = hertz::effective_radius(ri, p.radius[j]);
-      in.m_eff = hertz::effective_mass_from_inverse(p.inv_mass[i], p.inv_mass[j]);
-      in.branch_i = ri;
-      in.branch_j = p.radius[j];
-      in.velocity = {p.vx[i] - p.vx[j], p.vy[i] - p.vy[j], p.vz[i] - p.vz[j]};
-      in.omega_i = p.omega(i);
-      in.omega_j = p.omega(j);
-      const ContactResult r = compute_contact(c, in, history[k], dt);
-      pair_force_[k] = {r.force, r.torque_i, r.torque_j};
-    }
+  for (std::size_t b = 0; b < chunks; ++b) {
+    const std::size_t k0 = b * kChunk, k1 = std::min(np, k0 + kChunk);
+    pair_kernel_dispatch(c, view, first, second, history, out, k0, k1, dt);
   }
 }
 
@@ -175,14 +158,15 @@ void Simulation::gather_forces() {
     const double m = 1.0 / p.inv_mass[i];
     Vec3 f = m * g;
     Vec3 t;
+    const PairForceStore& pf = pair_force_;
     for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) {
-      f += pair_force_[k].force;
-      t += pair_force_[k].torque_i;
+      f.x += pf.fx[k]; f.y += pf.fy[k]; f.z += pf.fz[k];
+      t.x += pf.tix[k]; t.y += pf.tiy[k]; t.z += pf.tiz[k];
     }
     for (std::uint32_t r = roff[i]; r < roff[i + 1]; ++r) {
-      const PairForce& pf = pair_force_[rpair[r]];
-      f -= pf.force;
-      t += pf.torque_j;
+      const std::uint32_t k = rpair[r];
+      f.x -= pf.fx[k]; f.y -= pf.fy[k]; f.z -= pf.fz[k];
+      t.x += pf.tjx[k]; t.y += pf.tjy[k]; t.z += pf.tjz[k];
     }
     p.fx[i] = f.x; p.fy[i] = f.y; p.fz[i] = f.z;
     p.tx[i] = t.x; p.ty[i] = t.y; p.tz[i] = t.z;
@@ -254,7 +238,6 @@ EnergyBudget Simulation::energy() const {
   }
   const auto& offset = neighbors_.offset();
   const auto& partner = neighbors_.partner();
-  const auto& history = neighbors_.history();
   const ContactCoefficients& c = particle_contact_;
   for (std::size_t i = 0; i + 1 < offset.size(); ++i)
     for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) {
@@ -265,7 +248,7 @@ EnergyBudget Simulation::energy() const {
       const double r_eff = hertz::effective_radius(p.radius[i], p.radius[j]);
       const double kt = hertz::tangential_stiffness(c.g_star, hertz::contact_root(r_eff, overlap));
       e.elastic += hertz::elastic_energy(c.e_star, r_eff, overlap) +
-                   0.5 * kt * dot(history[k].shear, history[k].shear);
+                   0.5 * kt * dot(neighbors_.history(k).shear, neighbors_.history(k).shear);
     }
   for (const auto& entry : wall_contacts_.entries()) {
     const Wall& w = walls_[entry.wall];

@@ -80,6 +80,17 @@ class Simulation {
     Vec3 torque_i;  // on the first particle
     Vec3 torque_j;  // on the second particle
   };
+  // Pair results, structure of arrays (written by pair_kernel).
+  struct PairForceStore {
+    std::vector<double> fx, fy, fz, tix, tiy, tiz, tjx, tjy, tjz;
+    void resize(std::size_t n) {
+      for (auto* v : {&fx, &fy, &fz, &tix, &tiy, &tiz, &tjx, &tjy, &tjz}) v->resize(n);
+    }
+    PairForceArrays arrays() {
+      return {fx.data(), fy.data(), fz.data(), tix.data(), tiy.data(), tiz.data(),
+              tjx.data(), tjy.data(), tjz.data()};
+    }
+  };
 
   void first_half_kick();
   void update_neighbors(bool force_rebuild);
@@ -97,7 +108,7 @@ class Simulation {
 
   NeighborList neighbors_;
   WallContactList wall_contacts_;
-  std::vector<PairForce> pair_force_;
+  PairForceStore pair_force_;
   std::vector<PairForce> wall_force_;  // torque_j unused; normal force and kn below
   std::vector<double> wall_normal_force_, wall_stiffness_;
 
