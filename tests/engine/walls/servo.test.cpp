@@ -1,0 +1,139 @@
+// Servo-controlled walls (engine/walls/servo.hpp) through the whole
+// engine: a loose box of spheres, servos on the three moving faces
+// (x_max, y_max, z_max), compressed to an isotropic target stress, which
+// the walls must then hold.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include <catch2/catch.hpp>
+
+#include "engine/contact/hertz_mindlin.hpp"
+#include "engine/contact/materials.hpp"
+#include "engine/protocol/box_cell.hpp"
+#include "engine/sim/simulation.hpp"
+
+using namespace triaxcal::engine;
+
+namespace {
+
+// SplitMix64: a fixed, portable random sequence.
+struct SplitMix64 {
+  std::uint64_t state;
+  std::uint64_t next() {
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53; }
+};
+
+// Loaded areas of the three servo walls from the current box.
+void update_servo_areas(Simulation& sim) {
+  const BoxBounds b = box_bounds(sim);
+  const double lx = b.hi[0] - b.lo[0], ly = b.hi[1] - b.lo[1], lz = b.hi[2] - b.lo[2];
+  for (auto& s : sim.servos()) {
+    if (s.wall == x_max) s.area = ly * lz;
+    if (s.wall == y_max) s.area = lx * lz;
+    if (s.wall == z_max) s.area = lx * ly;
+  }
+}
+
+// Stresses on the fixed faces x_min, y_min, z_min [Pa].
+std::array<double, 3> fixed_wall_stresses(const Simulation& sim) {
+  const BoxBounds b = box_bounds(sim);
+  const double lx = b.hi[0] - b.lo[0], ly = b.hi[1] - b.lo[1], lz = b.hi[2] - b.lo[2];
+  const auto& w = sim.walls();
+  return {w[x_min].normal_force / (ly * lz), w[y_min].normal_force / (lx * lz),
+          w[z_min].normal_force / (lx * ly)};
+}
+
+}  // namespace
+
+TEST_CASE("servo walls bring a box of spheres to an isotropic stress and hold it", "[walls][servo]") {
+  ParticleMaterial mat;
+  mat.young_modulus = 1.0e8;
+  mat.poisson_ratio = 0.25;
+  mat.sliding_friction = 0.5;
+  mat.restitution = 0.5;
+  mat.density = 2650.0;
+  WallMaterial wall;
+  wall.young_modulus = 1.0e8;
+  wall.poisson_ratio = 0.25;
+  wall.friction = 0.0;
+  const double target = 100.0e3;  // [Pa]
+
+  // A loose, slightly disordered lattice: 7 x 7 x 7 spheres of radius
+  // 0.9-1.1 mm at a spacing of 2.6 mm (solid fraction about 0.25).
+  constexpr int per_side = 7;
+  const double spacing = 2.6e-3, r_min = 0.9e-3, r_max = 1.1e-3;
+  SplitMix64 rng{7};
+  Particles p;
+  for (int i = 0; i < per_side; ++i)
+    for (int j = 0; j < per_side; ++j)
+      for (int k = 0; k < per_side; ++k) {
+        const double r = rng.uniform(r_min, r_max);
+        const double jitter = 0.5 * spacing - r_max;
+        const Vec3 c{(i + 0.5) * spacing + rng.uniform(-jitter, jitter),
+                     (j + 0.5) * spacing + rng.uniform(-jitter, jitter),
+                     (k + 0.5) * spacing + rng.uniform(-jitter, jitter)};
+        p.add(c, r, mat.density);
+      }
+  const double side = per_side * spacing;
+  const BoxBounds box{{0.0, 0.0, 0.0}, {side, side, side}};
+
+  SimulationSettings s;
+  s.time_step = 0.2 * hertz::rayleigh_time_step(r_min, mat.density, mat.young_modulus, mat.poisson_ratio);
+  s.skin = 0.2 * r_min;
+  s.local_damping = 0.3;  // quasi-static compression
+  Simulation sim(std::move(p), particle_pair_coefficients(mat), make_box_walls(box, mat, wall, wall), s);
+  for (const std::size_t w : {x_max, y_max, z_max}) sim.servos().push_back({w, target, 0.0});
+
+  auto step = [&] {
+    update_servo_areas(sim);
+    sim.step();
+  };
+
+  // Approach: until all three servo walls have been within 1 % of the
+  // target for 500 steps in a row.
+  int settled = 0;
+  while (settled < 500 && sim.steps_done() < 60'000) {
+    step();
+    const auto st = box_wall_stresses(sim);
+    const bool near = std::all_of(st.begin(), st.end(), [&](double v) { return std::abs(v / target - 1.0) < 0.01; });
+    settled = near ? settled + 1 : 0;
+  }
+  const std::uint64_t approach_steps = sim.steps_done();
+  CAPTURE(approach_steps);
+  REQUIRE(settled >= 500);
+
+  // Hold: the average over a window of 5000 steps is within 1 % on every
+  // servo wall, and the fixed faces opposite carry the same stress
+  // (static equilibrium of the specimen).
+  std::array<double, 3> sum{}, sum_fixed{}, worst{};
+  const int window = 5000;
+  for (int n = 0; n < window; ++n) {
+    step();
+    const auto st = box_wall_stresses(sim);
+    const auto sf = fixed_wall_stresses(sim);
+    for (int d = 0; d < 3; ++d) {
+      sum[d] += st[d];
+      sum_fixed[d] += sf[d];
+      worst[d] = std::max(worst[d], std::abs(st[d] / target - 1.0));
+    }
+  }
+  const BoxBounds b = box_bounds(sim);
+  const double volume = (b.hi[0] - b.lo[0]) * (b.hi[1] - b.lo[1]) * (b.hi[2] - b.lo[2]);
+  double solids = 0.0;
+  const Particles& q = sim.particles();
+  for (std::size_t i = 0; i < q.size(); ++i) solids += 4.0 / 3.0 * 3.14159265358979 * std::pow(q.radius[i], 3);
+  CAPTURE(solids / volume, sim.contact_count());
+  for (int d = 0; d < 3; ++d) {
+    const double mean = sum[d] / window, mean_fixed = sum_fixed[d] / window;
+    CAPTURE(d, mean / target, mean_fixed / target, worst[d]);
+    CHECK(mean == Approx(target).epsilon(0.01));
+    CHECK(mean_fixed == Approx(target).epsilon(0.01));
+  }
+}
