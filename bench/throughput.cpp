@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
     set.time_step = 2.0e-6;
     set.skin = 2.0e-4;  // in.triax: neighbor 0.0002 bin
     set.threads = threads;
-    set.servo = {0.05, 0.2};
+    set.servo = {0.1, 0.2, 0.02};
     Simulation sim(std::move(p), particle_pair_coefficients(mat),
                    make_box_walls(b, mat, wall, wall), set);
     attach_lateral_servos(sim, 1.0e5);

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <fmt/core.h>
 
+#include "cli/exit_status.hpp"
 #include "cli/verbs.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/version.hpp"
@@ -14,11 +15,16 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", triaxcal::engine::kEngineVersion);
 
   triaxcal::cli::add_params_verb(app);
+  triaxcal::cli::add_responses_verb(app);
+  triaxcal::cli::add_simulate_verb(app);
 
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const triaxcal::cli::ExitWith& e) {
+    std::fprintf(stderr, "triaxcal: %s\n", e.what());
+    return e.code();
   } catch (const triaxcal::engine::InputError& e) {
     std::fprintf(stderr, "triaxcal: error: %s\n", e.what());
     return 2;

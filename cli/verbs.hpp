@@ -6,5 +6,7 @@
 namespace triaxcal::cli {
 
 void add_params_verb(CLI::App& app);
+void add_responses_verb(CLI::App& app);
+void add_simulate_verb(CLI::App& app);
 
 }  // namespace triaxcal::cli

@@ -5,4 +5,4 @@ file(GLOB_RECURSE ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 add_library(triaxcal_engine STATIC ${ENGINE_SOURCES})
 target_include_directories(triaxcal_engine PUBLIC ${PROJECT_SOURCE_DIR}
                                                   ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(triaxcal_engine PUBLIC OpenMP::OpenMP_CXX)
+target_link_libraries(triaxcal_engine PUBLIC OpenMP::OpenMP_CXX fmt::fmt)

@@ -17,8 +17,11 @@ void CellGrid::build(const Particles& p, double cell_size) {
   const std::vector<double>* c[3] = {&p.x, &p.y, &p.z};
   for (int d = 0; d < 3; ++d)
     for (std::size_t i = 0; i < n; ++i) {
-      lo[d] = std::min(lo[d], (*c[d])[i]);
-      hi[d] = std::max(hi[d], (*c[d])[i]);
+      const double v = (*c[d])[i];
+      // std::min/max would drop a NaN silently: test each coordinate.
+      if (!std::isfinite(v)) throw SimulationError("a particle position is not finite (the run diverged)");
+      lo[d] = std::min(lo[d], v);
+      hi[d] = std::max(hi[d], v);
     }
   if (n == 0) lo[0] = lo[1] = lo[2] = hi[0] = hi[1] = hi[2] = 0.0;
   inv_size_ = 1.0 / cell_size;

@@ -48,6 +48,8 @@ constexpr std::array kTable = {
     "target porosity of the prepared packing before consolidation"},
   ParameterInfo{"specimen.psd", K::table, "mm, fraction", 0.0, 0.0, 1.0,
     "particle size distribution: rows [diameter_mm, fraction_passing], ascending"},
+  ParameterInfo{"specimen.preparation_friction", K::real, "", 0.1, 0.0, 2.0,
+    "sliding friction during radius expansion and consolidation (lower: denser packing)"},
   // --- boundary ----------------------------------------------------------
   ParameterInfo{"boundary.platen_friction", K::real, "", 0.0, 0.0, 2.0,
     "sliding friction between particles and the platens (end restraint)"},
@@ -59,10 +61,12 @@ constexpr std::array kTable = {
     "Young's modulus of the walls relative to that of the particles"},
   ParameterInfo{"boundary.wall_poisson_ratio", K::real, "", 0.25, 0.0, 0.49,
     "Poisson's ratio of the walls"},
-  ParameterInfo{"boundary.servo_relaxation", K::real, "", 0.05, 1.0e-4, 1.0,
+  ParameterInfo{"boundary.servo_relaxation", K::real, "", 0.1, 1.0e-4, 1.0,
     "fraction of the wall's force error corrected per step, given the contact stiffness on it"},
   ParameterInfo{"boundary.servo_max_speed_m_s", K::real, "m/s", 0.2, 1.0e-6, 10.0,
     "upper bound on the speed of a servo-controlled wall"},
+  ParameterInfo{"boundary.servo_integral_gain", K::real, "", 0.02, 0.0, 0.5,
+    "fraction of a wall's force error integrated per step (removes lag while the wall moves)"},
   // --- test protocol -----------------------------------------------------
   ParameterInfo{"test.confining_pressure_kPa", K::real, "kPa", 100.0, 1.0, 1.0e5,
     "confining pressure sigma3 held on the lateral boundary"},
@@ -73,6 +77,10 @@ constexpr std::array kTable = {
   ParameterInfo{"test.measurement", K::choice, "", 0.0, 0.0, 1.0,
     "strains reported: middle_layers (image-analogue, DESIGN.md section 5) or global",
     kMeasurements},
+  ParameterInfo{"test.middle_layers", K::integer, "", 11.0, 3.0, 101.0,
+    "number L of Lagrangian layers (odd); the middle three give the middle-part strains"},
+  ParameterInfo{"test.middle_span_fraction", K::real, "", 77.0 / 80.0, 0.1, 1.0,
+    "height spanned by the L layers over the specimen height (77 of 80 mm)"},
   // --- numerics ----------------------------------------------------------
   ParameterInfo{"run.seed", K::integer, "", 1.0, 0.0, 2147483647.0,
     "seed of the packing generator; different seeds give different packings"},
@@ -86,6 +94,16 @@ constexpr std::array kTable = {
     "non-viscous local damping coefficient (YADE style); 0 = off"},
   ParameterInfo{"run.gravity_m_s2", K::real, "m/s^2", 0.0, 0.0, 100.0,
     "gravitational acceleration along -z (off in the triaxial cell)"},
+  ParameterInfo{"run.preparation_damping", K::real, "", 0.3, 0.0, 0.9,
+    "local damping during radius expansion and consolidation"},
+  ParameterInfo{"run.growth_steps", K::integer, "", 5000.0, 100.0, 1.0e7,
+    "time steps over which particles grow from placement size to full size"},
+  ParameterInfo{"run.consolidation_tolerance", K::real, "", 0.01, 1.0e-4, 0.2,
+    "consolidation ends when every wall's stress is within this fraction of sigma3"},
+  ParameterInfo{"run.max_preparation_steps", K::integer, "", 400000.0, 1000.0, 1.0e9,
+    "preparation and consolidation fail after this many time steps"},
+  ParameterInfo{"run.output_rows", K::integer, "", 300.0, 10.0, 1.0e6,
+    "rows sampled over the shear phase in curve.csv"},
 };
 // clang-format on
 

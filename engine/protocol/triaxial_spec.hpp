@@ -29,6 +29,7 @@ struct TriaxialSpec {
   int particle_count = 3000;
   double porosity = 0.38;
   std::vector<PsdPoint> psd;  // required in spec files
+  double preparation_friction = 0.1;
 
   // [boundary]
   double platen_friction = 0.0;
@@ -36,13 +37,15 @@ struct TriaxialSpec {
   int lateral_rings = 1;
   double wall_stiffness_ratio = 1.0;
   double wall_poisson_ratio = 0.25;
-  ServoSettings servo{0.05, 0.2};
+  ServoSettings servo{0.1, 0.2, 0.02};
 
   // [test]
   double confining_pressure = 1.0e5;  // [Pa]
   double axial_strain_rate = 1.0;     // [1/s]
   double final_axial_strain = 0.15;
   StrainMeasurement measurement = StrainMeasurement::middle_layers;
+  int middle_layers = 11;
+  double middle_span_fraction = 77.0 / 80.0;
 
   // [run]
   std::uint64_t seed = 1;
@@ -51,6 +54,11 @@ struct TriaxialSpec {
   double skin_fraction = 0.4;
   double local_damping = 0.0;
   double gravity = 0.0;  // [m/s²]
+  double preparation_damping = 0.3;
+  int growth_steps = 5000;
+  double consolidation_tolerance = 0.01;
+  long max_preparation_steps = 400000;
+  int output_rows = 300;
 
   // Every field at its parameter-table default (psd empty).
   static TriaxialSpec from_table_defaults();

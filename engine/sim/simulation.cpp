@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "engine/core/errors.hpp"
 #include "engine/integrate/verlet.hpp"
@@ -15,9 +16,20 @@ Simulation::Simulation(Particles particles, const ContactCoefficients& particle_
       particle_contact_(particle_contact),
       walls_(std::move(walls)),
       settings_(settings) {
-  if (!(settings_.time_step > 0.0)) throw InputError("time step must be positive");
-  if (!(settings_.skin > 0.0)) throw InputError("neighbour skin must be positive");
+  if (!(settings_.time_step > 0.0) || !std::isfinite(settings_.time_step))
+    throw InputError("time step must be a positive finite number");
+  if (!(settings_.skin > 0.0) || !std::isfinite(settings_.skin))
+    throw InputError("neighbour skin must be a positive finite number");
   if (settings_.threads < 1) throw InputError("thread count must be at least 1");
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const double r = particles_.radius[i];
+    if (!(r > 0.0) || !std::isfinite(r))
+      throw InputError("particle " + std::to_string(i) + ": radius must be a positive finite number");
+    if (!(particles_.inv_mass[i] > 0.0) || !std::isfinite(particles_.inv_mass[i]))
+      throw InputError("particle " + std::to_string(i) + ": mass must be positive (check the density)");
+    if (!std::isfinite(particles_.x[i]) || !std::isfinite(particles_.y[i]) || !std::isfinite(particles_.z[i]))
+      throw InputError("particle " + std::to_string(i) + ": position is not finite");
+  }
   spatial_sort(particles_);
   refresh_forces();
 }
@@ -72,12 +84,13 @@ void Simulation::update_neighbors(bool force_rebuild) {
   const double half_skin = 0.5 * settings_.skin;
   double wall_travel = 0.0;
   for (const auto& w : walls_) wall_travel = std::max(wall_travel, w.travel_since_build);
-  const double moved = neighbors_.max_displacement(particles_, settings_.threads);
+  const double moved = neighbors_.max_displacement(particles_, settings_.threads) + growth_since_build_;
   // A NaN displacement fails the comparison below too: the rebuild then
   // finds the non-finite position and throws SimulationError.
   if (force_rebuild || !(moved < half_skin) || wall_travel > half_skin) {
     neighbors_.build(particles_, settings_.skin, settings_.threads);
     wall_contacts_.build(particles_, walls_, settings_.skin, settings_.threads);
+    growth_since_build_ = 0.0;
   }
 }
 
@@ -201,15 +214,53 @@ void Simulation::second_half_kick() {
 }
 
 void Simulation::servo_control() {
-  for (const WallServo& s : servos_) {
+  for (WallServo& s : servos_) {
     Wall& w = walls_.at(s.wall);
     const double away = servo_speed(w.normal_force, s.target_stress * s.area, w.stiffness,
-                                    settings_.time_step, settings_.servo);
+                                    settings_.time_step, settings_.servo, s.integral);
     if (const auto* plane = std::get_if<PlaneGeometry>(&w.geometry))
       w.velocity = -away * plane->normal;
     else
       w.radial_velocity = away;
   }
+}
+
+void Simulation::scale_radii(double ratio) {
+  if (!(ratio > 0.0)) throw InputError("radius scale ratio must be positive");
+  double grown = 0.0;
+  for (double& r : particles_.radius) {
+    grown = std::max(grown, r * (ratio - 1.0));
+    r *= ratio;
+  }
+  // A pair's gap shrinks by both radii's growth, like two displacements.
+  growth_since_build_ += std::max(0.0, grown);
+}
+
+std::array<double, 9> Simulation::contact_force_moment(PointPredicate inside, const void* context) const {
+  std::array<double, 9> sum{};
+  const Particles& p = particles_;
+  const auto& first = neighbors_.first();
+  const auto& second = neighbors_.partner();
+  for (std::size_t k = 0; k < second.size(); ++k) {
+    const std::uint32_t i = first[k], j = second[k];
+    const Vec3 l = p.position(i) - p.position(j);
+    const double d = norm(l);
+    if (d >= p.radius[i] + p.radius[j]) continue;
+    const Vec3 contact = p.position(i) - (p.radius[i] / d) * l;
+    if (!inside(contact, context)) continue;
+    const double f[3] = {pair_force_.fx[k], pair_force_.fy[k], pair_force_.fz[k]};
+    const double b[3] = {l.x, l.y, l.z};
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 3; ++c) sum[static_cast<std::size_t>(3 * a + c)] += f[a] * b[c];
+  }
+  return sum;
+}
+
+double Simulation::coordination_number() const {
+  std::size_t wall_contacts = 0;
+  for (const auto& w : walls_) wall_contacts += static_cast<std::size_t>(w.contacts);
+  const double n = static_cast<double>(particles_.size());
+  return n > 0 ? (2.0 * static_cast<double>(contact_count()) + static_cast<double>(wall_contacts)) / n : 0.0;
 }
 
 std::size_t Simulation::contact_count() const {

@@ -6,6 +6,7 @@
 // Determinism: every contact writes its result to its own slot, and each
 // particle then sums its contacts in a fixed order (by pair index), so the
 // result is bitwise identical for any thread count, not only a fixed one.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -25,7 +26,7 @@ struct SimulationSettings {
   int threads = 1;             // OpenMP threads in this run
   double local_damping = 0.0;  // YADE-style non-viscous damping coefficient
   Vec3 gravity;                // [m/s²]
-  ServoSettings servo{0.05, 0.2};
+  ServoSettings servo{0.1, 0.2, 0.02};
 };
 
 // A wall held at a target stress: the servo stage sets its velocity.
@@ -33,6 +34,7 @@ struct WallServo {
   std::size_t wall = 0;
   double target_stress = 0.0;  // compressive positive [Pa]
   double area = 0.0;           // loaded area, kept current by the protocol [m²]
+  double integral = 0.0;       // the servo's integrated force error [N]
 };
 
 struct EnergyBudget {
@@ -59,6 +61,7 @@ class Simulation {
   [[nodiscard]] const std::vector<Wall>& walls() const { return walls_; }
   [[nodiscard]] std::vector<WallServo>& servos() { return servos_; }
   [[nodiscard]] const SimulationSettings& settings() const { return settings_; }
+  void set_local_damping(double coefficient) { settings_.local_damping = coefficient; }
   [[nodiscard]] ContactCoefficients& particle_contact() { return particle_contact_; }
 
   [[nodiscard]] double time() const { return time_; }
@@ -73,6 +76,21 @@ class Simulation {
   // Recomputes contact forces without advancing time (after the caller
   // moved particles or walls by hand).
   void refresh_forces();
+
+  // Multiplies every radius by `ratio` (> 0), keeping masses: the radius
+  // expansion of specimen preparation. The neighbour lists account for the
+  // growth in their rebuild rule.
+  void scale_radii(double ratio);
+
+  // Sum over particle-particle contacts whose contact point satisfies
+  // `inside` of f (x) l, with f the force on the first particle and l the
+  // vector from the second particle's centre to the first's [N m]; divided
+  // by a volume it is the Love-Weber average stress (tension positive).
+  using PointPredicate = bool (*)(const Vec3&, const void*);
+  [[nodiscard]] std::array<double, 9> contact_force_moment(PointPredicate inside, const void* context) const;
+
+  // Mean number of particle-particle and particle-wall contacts per particle.
+  [[nodiscard]] double coordination_number() const;
 
  private:
   struct PairForce {
@@ -112,6 +130,7 @@ class Simulation {
   std::vector<PairForce> wall_force_;  // torque_j unused; normal force and kn below
   std::vector<double> wall_normal_force_, wall_stiffness_;
 
+  double growth_since_build_ = 0.0;  // radius growth since the last rebuild [m]
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
   StageTimers timers_;

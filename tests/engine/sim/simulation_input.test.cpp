@@ -62,17 +62,7 @@ TEST_CASE("fewer than one thread is an InputError", "[sim][input]") {
   CHECK_THROWS_WITH(construct(s), Contains("thread"));
 }
 
-// Known gaps, kept visible: these describe the wanted behaviour and fail
-// today, so they are tagged [!mayfail] until the engine is fixed (then
-// drop the tag).
-//  - SimulationSettings: `!(dt > 0)` lets an infinite time step through
-//    (the run then produces NaN positions); the constructor should also
-//    require std::isfinite(time_step) and std::isfinite(skin).
-//  - Divergence: CellGrid::build takes min/max with std::min/std::max,
-//    which drop NaN operands, so its finiteness check never sees a NaN
-//    position and the run carries on with NaN instead of throwing
-//    SimulationError as update_neighbors() promises.
-TEST_CASE("an infinite time step or skin is an InputError", "[sim][input][!mayfail]") {
+TEST_CASE("an infinite time step or skin is an InputError", "[sim][input]") {
   SimulationSettings s = good_settings();
   s.time_step = std::numeric_limits<double>::infinity();
   CHECK_THROWS_AS(construct(s), InputError);
@@ -81,10 +71,23 @@ TEST_CASE("an infinite time step or skin is an InputError", "[sim][input][!mayfa
   CHECK_THROWS_AS(construct(s), InputError);
 }
 
-TEST_CASE("a run that turns a position into NaN throws SimulationError", "[sim][input][!mayfail]") {
+TEST_CASE("a run that turns a position into NaN throws SimulationError", "[sim][input]") {
   Particles p = one_sphere();
   p.add({3.0e-3, 0.0, 0.0}, 1.0e-3, 2650.0);
   p.set_velocity(0, {std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0});
   Simulation sim(std::move(p), particle_pair_coefficients(ParticleMaterial{}), {}, good_settings());
   CHECK_THROWS_AS(sim.run(3), SimulationError);
+}
+
+TEST_CASE("particles with a bad radius or mass are an InputError", "[sim][input]") {
+  for (double r : {0.0, -1.0e-3, std::numeric_limits<double>::quiet_NaN()}) {
+    Particles p = one_sphere();
+    p.radius[0] = r;
+    CHECK_THROWS_WITH(Simulation(std::move(p), particle_pair_coefficients(ParticleMaterial{}), {}, good_settings()),
+                      Contains("radius"));
+  }
+  Particles p = one_sphere();
+  p.inv_mass[0] = -1.0;
+  CHECK_THROWS_WITH(Simulation(std::move(p), particle_pair_coefficients(ParticleMaterial{}), {}, good_settings()),
+                    Contains("mass"));
 }

@@ -1,0 +1,154 @@
+// `triaxcal simulate SPEC.toml --out DIR`: one drained triaxial test.
+// Writes DIR/curve.csv (recording format, DESIGN.md section 6) and
+// DIR/responses.json, each atomically, only once the run has finished.
+#include <filesystem>
+#include <fmt/core.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli/exit_status.hpp"
+#include "cli/interrupt.hpp"
+#include "cli/progress.hpp"
+#include "cli/verbs.hpp"
+#include "engine/contact/materials.hpp"
+#include "engine/core/errors.hpp"
+#include "engine/measure/recording.hpp"
+#include "engine/measure/responses.hpp"
+#include "engine/protocol/triaxial_test.hpp"
+#include "engine/version.hpp"
+#include "study/spec_file.hpp"
+
+namespace triaxcal::cli {
+namespace {
+
+using engine::TriaxialResult;
+using engine::TriaxialSpec;
+
+engine::Recording to_recording(const TriaxialSpec& spec, const TriaxialResult& r, const std::string& spec_path) {
+  engine::Recording rec;
+  rec.curve = r.curve;
+  rec.header["recording"] = "drained triaxial compression (DEM simulation)";
+  rec.header["source"] = fmt::format("triaxcal {} simulate {}", engine::kEngineVersion, spec_path);
+  rec.header["specimen_shape"] = spec.shape == engine::SpecimenShape::cylinder ? "cylinder" : "box";
+  rec.header["specimen_diameter_mm"] = fmt::format("{}", spec.diameter * 1e3);
+  if (spec.shape == engine::SpecimenShape::box) {
+    rec.header["specimen_width_mm"] = fmt::format("{}", spec.diameter * 1e3);
+    rec.header["specimen_depth_mm"] = fmt::format("{}", spec.diameter * 1e3);
+  }
+  rec.header["specimen_height_mm"] = fmt::format("{}", spec.height * 1e3);
+  rec.header["drainage"] = "drained";
+  rec.header["particles"] = fmt::format("{}", r.particles);
+  rec.header["porosity_at_shear"] = fmt::format("{:.5f}", r.porosity_consolidated);
+  const auto column = [&](const char* name, double engine::ShearRow::*field) {
+    std::vector<double> v;
+    for (const auto& row : r.rows) v.push_back(row.*field);
+    engine::add_column(rec, name, v);
+  };
+  column("global_axial_strain", &engine::ShearRow::axial_strain);
+  column("global_volumetric_strain", &engine::ShearRow::volumetric_strain);
+  column("global_radial_strain", &engine::ShearRow::radial_strain);
+  column("middle_axial_strain", &engine::ShearRow::middle_axial_strain);
+  column("middle_volumetric_strain", &engine::ShearRow::middle_volumetric_strain);
+  column("middle_radial_strain", &engine::ShearRow::middle_radial_strain);
+  column("sigma1_kPa", &engine::ShearRow::sigma1_kPa);
+  column("sigma3_kPa", &engine::ShearRow::sigma3_kPa);
+  column("middle_love_weber_q_kPa", &engine::ShearRow::middle_deviator_kPa);
+  column("middle_love_weber_p_kPa", &engine::ShearRow::middle_mean_stress_kPa);
+  column("porosity", &engine::ShearRow::porosity);
+  column("coordination", &engine::ShearRow::coordination);
+  column("inertial_number", &engine::ShearRow::inertial_number);
+  column("time_s", &engine::ShearRow::time_s);
+  return rec;
+}
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+nlohmann::json responses_json(const TriaxialResult& r) {
+  nlohmann::json j;
+  for (const auto& [name, value] : engine::named_values(engine::compute_responses(r.curve)))
+    j[name] = number_or_null(value);
+  j["inertial_number_max"] = number_or_null(r.inertial_number_max);
+  j["particles"] = r.particles;
+  j["steps"] = r.preparation_steps + r.shear_steps;
+  j["preparation_steps"] = r.preparation_steps;
+  j["shear_steps"] = r.shear_steps;
+  j["wall_seconds"] = r.wall_seconds;
+  j["time_step_s"] = r.time_step;
+  j["d50_mm"] = r.d50 * 1e3;
+  j["specimen_to_d50"] = r.specimen_to_d50;
+  j["scale_factor"] = r.scale_factor;
+  j["porosity_prepared"] = r.porosity_prepared;
+  j["porosity_at_shear"] = r.porosity_consolidated;
+  j["measurement"] = r.curve.measurement;
+  j["confining_pressure_kPa"] = r.curve.confining_pressure_kPa;
+  j["engine_version"] = engine::kEngineVersion;
+  j["warnings"] = r.warnings;
+  return j;
+}
+
+void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
+  const auto tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << text;
+    if (!out) throw engine::InputError(path.string() + ": write failed");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+struct SimulateArgs {
+  std::string spec;
+  std::string out;
+  std::uint64_t vtk = 0;
+  int threads = 0;
+};
+
+void simulate(const SimulateArgs& a) {
+  TriaxialSpec spec = study::read_spec_file(a.spec);
+  if (a.threads > 0) spec.threads = a.threads;
+  std::filesystem::create_directories(a.out);
+  install_interrupt_handler();
+  ProgressLine progress;
+  engine::TriaxialOptions options;
+  options.progress = [&](const engine::TriaxialProgress& p) {
+    const std::string text = p.phase == "shear"
+                                 ? fmt::format("eps_a={:.4f} q={:.1f} kPa", p.axial_strain, p.deviator_kPa)
+                                 : fmt::format("step {}", p.steps);
+    progress.update(p.phase, p.fraction, text);
+  };
+  options.cancelled = [] { return interrupted(); };
+  options.vtk_every = a.vtk;
+  options.vtk_dir = (std::filesystem::path(a.out) / "vtk").string();
+  TriaxialResult r;
+  try {
+    r = engine::run_triaxial_test(spec, options);
+  } catch (const engine::RunCancelled&) {
+    progress.finish();
+    throw ExitWith(kExitInterrupted, "interrupted: nothing written to " + a.out);
+  } catch (const engine::SimulationError& e) {
+    progress.finish();
+    throw ExitWith(kExitRunFailed, std::string("simulation failed: ") + e.what());
+  }
+  progress.finish();
+  const auto dir = std::filesystem::path(a.out);
+  engine::write_recording((dir / "curve.csv").string(), to_recording(spec, r, a.spec));
+  write_text_atomically(dir / "responses.json", responses_json(r).dump(2) + "\n");
+  for (const auto& w : r.warnings) fmt::print(stderr, "triaxcal: warning: {}\n", w);
+  fmt::print("{} particles, D/d50 = {:.1f}, porosity at shear {:.4f}, {} steps in {:.1f} s\n", r.particles,
+             r.specimen_to_d50, r.porosity_consolidated, r.preparation_steps + r.shear_steps, r.wall_seconds);
+  fmt::print("wrote {} and {}\n", (dir / "curve.csv").string(), (dir / "responses.json").string());
+}
+
+}  // namespace
+
+void add_simulate_verb(CLI::App& app) {
+  auto args = std::make_shared<SimulateArgs>();
+  auto* verb = app.add_subcommand("simulate", "run one drained triaxial test from a spec file");
+  verb->add_option("spec", args->spec, "spec file (TOML; `triaxcal params` lists the keys)")->required();
+  verb->add_option("--out", args->out, "output folder for curve.csv and responses.json")->required();
+  verb->add_option("--vtk", args->vtk, "write a particle snapshot (VTK) every N steps into OUT/vtk");
+  verb->add_option("--threads", args->threads, "OpenMP threads (overrides run.threads)")->check(CLI::Range(1, 256));
+  verb->callback([args] { simulate(*args); });
+}
+
+}  // namespace triaxcal::cli

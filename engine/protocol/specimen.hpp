@@ -1,0 +1,31 @@
+#pragma once
+// Specimen generation: particle diameters from the grading curve, scaled so
+// that `particle_count` particles fill the specimen at the target porosity,
+// placed at random without overlap at a fraction of their size (random
+// sequential addition) inside the cell; the preparation phase then grows
+// them to full size (radius expansion).
+#include <cstdint>
+
+#include "engine/core/particles.hpp"
+#include "engine/protocol/triaxial_spec.hpp"
+
+namespace triaxcal::engine {
+
+struct GeneratedSpecimen {
+  Particles particles;          // radii at `initial_size_ratio` of their final size
+  double initial_size_ratio;    // radius now / final radius
+  double scale_factor;          // final diameter / grading-curve diameter
+  double d50;                   // mass-median diameter of the final particles [m]
+  double d_min, d_max;          // extreme final diameters [m]
+  double volume;                // cell volume [m³]
+};
+
+// Ratio of the radius at placement to the final radius. At porosity 0.4
+// the placed particles fill 0.6 * 0.55³ = 10 % of the volume: random
+// sequential addition at that density never stalls (it jams near 38 %).
+inline constexpr double kPlacementSizeRatio = 0.55;
+
+// Deterministic for a given spec (the seed draws both sizes and places).
+GeneratedSpecimen generate_specimen(const TriaxialSpec& spec);
+
+}  // namespace triaxcal::engine

@@ -1,0 +1,314 @@
+#include "engine/protocol/triaxial_test.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fmt/core.h>
+#include <memory>
+#include <numbers>
+
+#include "engine/core/errors.hpp"
+#include "engine/io/vtk_writer.hpp"
+#include "engine/measure/middle_layers.hpp"
+#include "engine/protocol/psd.hpp"
+#include "engine/protocol/specimen.hpp"
+#include "engine/protocol/triaxial_cell.hpp"
+
+namespace triaxcal::engine {
+namespace {
+
+// Consolidation is judged on stresses averaged over windows this many
+// servo time constants long (a servo corrects `relaxation` of its error a
+// step, so its time constant is 1 / relaxation steps).
+constexpr double kWindowServoTimes = 10.0;
+// Progress callbacks per phase.
+constexpr int kProgressCalls = 200;
+
+double solid_volume(const Particles& p) {
+  double v = 0.0;
+  for (double r : p.radius) v += 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  return v;
+}
+
+struct MiddleRegion {
+  double z_lo, z_hi;
+};
+
+bool in_middle(const Vec3& c, const void* ctx) {
+  const auto* r = static_cast<const MiddleRegion*>(ctx);
+  return c.z >= r->z_lo && c.z < r->z_hi;
+}
+
+class TestRun {
+ public:
+  TestRun(const TriaxialSpec& spec, const TriaxialOptions& options) : spec_(spec), options_(options) {}
+
+  TriaxialResult run();
+
+ private:
+  void step();
+  void grow();
+  void consolidate(const char* phase);
+  void shear();
+  void report(const char* phase, double fraction, double ea = 0.0, double q = 0.0);
+  void check_cancelled() const {
+    if (options_.cancelled && options_.cancelled()) throw RunCancelled();
+  }
+  ShearRow sample(double h0, double v0, const MiddleLayers& gauge, double time0);
+
+  const TriaxialSpec& spec_;
+  const TriaxialOptions& options_;
+  std::unique_ptr<TriaxialCell> cell_;
+  std::unique_ptr<Simulation> sim_;
+  TriaxialResult result_;
+  std::vector<std::size_t> id_to_index_;  // storage index of each particle id
+  int last_report_ = -1;
+};
+
+void TestRun::step() {
+  cell_->update(*sim_);
+  sim_->step();
+  if (options_.vtk_every > 0 && sim_->steps_done() % options_.vtk_every == 0)
+    write_vtk_snapshot(fmt::format("{}/particles_{:09d}.vtk", options_.vtk_dir, sim_->steps_done()),
+                       sim_->particles());
+}
+
+void TestRun::report(const char* phase, double fraction, double ea, double q) {
+  const int tick = static_cast<int>(fraction * kProgressCalls);
+  if (tick == last_report_) return;
+  last_report_ = tick;
+  if (options_.progress) options_.progress({phase, fraction, sim_->steps_done(), ea, q});
+}
+
+// Radius expansion from placement size to full size in the fixed cell.
+void TestRun::grow() {
+  const int n = spec_.growth_steps;
+  const double start = kPlacementSizeRatio;
+  last_report_ = -1;
+  for (int s = 1; s <= n; ++s) {
+    // Linear growth of the size ratio from `start` to 1.
+    const double before = start + (1.0 - start) * (s - 1) / n;
+    const double after = start + (1.0 - start) * s / n;
+    sim_->scale_radii(after / before);
+    step();
+    if (s % 100 == 0) {
+      check_cancelled();
+      report("growth", static_cast<double>(s) / n);
+    }
+  }
+}
+
+// Servo-controlled isotropic consolidation to sigma3 until every wall's
+// window-mean stress is within the tolerance, in two successive windows.
+void TestRun::consolidate(const char* phase) {
+  const double s3 = spec_.confining_pressure;
+  cell_->attach_servos(*sim_, s3, true, s3);
+  const long window = std::max(50L, std::lround(kWindowServoTimes / spec_.servo.relaxation));
+  const std::size_t walls = sim_->walls().size();
+  std::vector<double> sum(walls, 0.0);
+  int good_windows = 0;
+  last_report_ = -1;
+  const std::uint64_t budget = static_cast<std::uint64_t>(spec_.max_preparation_steps);
+  long in_window = 0;
+  while (true) {
+    if (sim_->steps_done() >= budget) {
+      std::string detail;
+      for (std::size_t w = 0; w < walls; ++w)
+        detail += fmt::format(" {}={:.1f}kPa", sim_->walls()[w].name, sum[w] / std::max(1L, in_window) / 1e3);
+      throw SimulationError(fmt::format(
+          "{} did not hold sigma3 = {:.1f} kPa within {:.1f} % after {} steps (run.max_preparation_steps);"
+          " last stresses:{}",
+          phase, s3 / 1e3, 100 * spec_.consolidation_tolerance, budget, detail));
+    }
+    step();
+    // Stresses on every wall: platens on the cross-section, lateral on their area.
+    const double area = cell_->cross_section(*sim_);
+    sum[kBottomPlaten] += sim_->walls()[kBottomPlaten].normal_force / area;
+    sum[kTopPlaten] += sim_->walls()[kTopPlaten].normal_force / area;
+    const auto lateral = cell_->lateral_stresses(*sim_);
+    const auto servo = cell_->servo_walls();
+    for (std::size_t k = 0; k < servo.size(); ++k) sum[servo[k]] += lateral[servo[k] - TriaxialCell::first_lateral()];
+    if (++in_window < window) continue;
+    bool ok = true;
+    for (std::size_t w = 0; w < walls; ++w) {
+      const bool servoed = w == kTopPlaten || w == kBottomPlaten ||
+                           std::find(servo.begin(), servo.end(), w) != servo.end();
+      if (servoed && std::abs(sum[w] / in_window - s3) > spec_.consolidation_tolerance * s3) ok = false;
+    }
+    good_windows = ok ? good_windows + 1 : 0;
+    std::fill(sum.begin(), sum.end(), 0.0);
+    in_window = 0;
+    check_cancelled();
+    report(phase, static_cast<double>(sim_->steps_done()) / static_cast<double>(budget));
+    if (good_windows >= 2) return;
+  }
+}
+
+ShearRow TestRun::sample(double h0, double v0, const MiddleLayers& gauge, double time0) {
+  const Simulation& sim = *sim_;
+  ShearRow r;
+  r.time_s = sim.time() - time0;
+  const double h = cell_->height(sim), v = cell_->volume(sim);
+  r.axial_strain = (h0 - h) / h0;
+  r.volumetric_strain = (v0 - v) / v0;
+  // (1 - eps_v) = (1 - eps_a)(1 - eps_r)² for a right prism of changing section.
+  r.radial_strain = 1.0 - std::sqrt((1.0 - r.volumetric_strain) / (1.0 - r.axial_strain));
+  const MiddleLayerStrains m = gauge.measure(sim.particles());
+  r.middle_axial_strain = m.middle.axial;
+  r.middle_volumetric_strain = m.middle.volumetric;
+  r.middle_radial_strain = m.middle.radial;
+  r.sigma1_kPa = cell_->axial_stress(sim) / 1e3;
+  r.sigma3_kPa = cell_->mean_lateral_stress(sim) / 1e3;
+  r.deviator_kPa = r.sigma1_kPa - r.sigma3_kPa;
+  // Love-Weber stress of the middle three layers (between their bounding planes).
+  const auto mid = gauge.middle_layer_indices();
+  const auto& planes = gauge.plane_ids();
+  auto plane_z = [&](int k) {
+    // The tagged plane particles' current mean height.
+    const Particles& p = sim.particles();
+    double z = 0.0;
+    for (std::int64_t id : planes[static_cast<std::size_t>(k)]) z += p.z[id_to_index_[static_cast<std::size_t>(id)]];
+    return z / static_cast<double>(planes[static_cast<std::size_t>(k)].size());
+  };
+  MiddleRegion region{plane_z(mid[0]), plane_z(mid[2] + 1)};
+  const double mid_volume = cell_->cross_section(sim) * (region.z_hi - region.z_lo);
+  const auto fm = sim.contact_force_moment(&in_middle, &region);
+  const double sxx = fm[0] / mid_volume, syy = fm[4] / mid_volume, szz = fm[8] / mid_volume;
+  r.middle_deviator_kPa = (szz - 0.5 * (sxx + syy)) / 1e3;
+  r.middle_mean_stress_kPa = (sxx + syy + szz) / 3.0 / 1e3;
+  r.porosity = 1.0 - solid_volume(sim.particles()) / v;
+  r.coordination = sim.coordination_number();
+  const double p_mean = (r.sigma1_kPa + 2.0 * r.sigma3_kPa) / 3.0 * 1e3;
+  r.inertial_number = p_mean > 0.0 ? spec_.axial_strain_rate * result_.d50 *
+                                         std::sqrt(spec_.material.density / p_mean)
+                                   : INFINITY;
+  return r;
+}
+
+void TestRun::shear() {
+  Simulation& sim = *sim_;
+  const double s3 = spec_.confining_pressure;
+  cell_->attach_servos(sim, s3, false, 0.0);
+  sim.set_local_damping(spec_.local_damping);
+  sim.particle_contact().friction = spec_.material.sliding_friction;
+  const double h0 = cell_->height(sim), v0 = cell_->volume(sim);
+  cell_->update(sim);
+
+  SpecimenFrame frame;
+  frame.shape = spec_.shape;
+  frame.axis_x = cell_->centre_x();
+  frame.axis_y = cell_->centre_y();
+  frame.z_bottom = std::get<PlaneGeometry>(sim.walls()[kBottomPlaten].geometry).point.z;
+  frame.z_top = std::get<PlaneGeometry>(sim.walls()[kTopPlaten].geometry).point.z;
+  MiddleLayerSettings layers;
+  layers.layers = spec_.middle_layers;
+  layers.span_fraction = spec_.middle_span_fraction;
+  const MiddleLayers gauge = MiddleLayers::tag(sim.particles(), frame, layers);
+  // Ids are 0..n-1; the storage order is fixed once the simulation is built.
+  const Particles& p = sim.particles();
+  id_to_index_.assign(p.size(), 0);
+  for (std::size_t i = 0; i < p.size(); ++i) id_to_index_[static_cast<std::size_t>(p.id[i])] = i;
+
+  sim.walls()[kTopPlaten].velocity = {0.0, 0.0, -spec_.axial_strain_rate * h0};
+  const double dt = sim.settings().time_step;
+  const auto total = static_cast<std::uint64_t>(std::ceil(spec_.final_axial_strain / (spec_.axial_strain_rate * dt)));
+  const std::uint64_t every = std::max<std::uint64_t>(1, total / static_cast<std::uint64_t>(spec_.output_rows));
+  const double time0 = sim.time();
+  result_.rows.push_back(sample(h0, v0, gauge, time0));
+  last_report_ = -1;
+  for (std::uint64_t s = 1; s <= total; ++s) {
+    step();
+    if (s % every == 0 || s == total) {
+      result_.rows.push_back(sample(h0, v0, gauge, time0));
+      const ShearRow& r = result_.rows.back();
+      check_cancelled();
+      report("shear", static_cast<double>(s) / static_cast<double>(total), r.axial_strain, r.deviator_kPa);
+    }
+  }
+  result_.shear_steps = total;
+}
+
+TriaxialResult TestRun::run() {
+  const auto t0 = std::chrono::steady_clock::now();
+  validate_psd(spec_.psd);
+  validate(spec_.material);
+  GeneratedSpecimen specimen = generate_specimen(spec_);
+  result_.particles = specimen.particles.size();
+  result_.d50 = specimen.d50;
+  result_.d_min = specimen.d_min;
+  result_.d_max = specimen.d_max;
+  result_.scale_factor = specimen.scale_factor;
+  result_.specimen_to_d50 = spec_.diameter / specimen.d50;
+  if (result_.specimen_to_d50 < 5.0)
+    result_.warnings.push_back(fmt::format(
+        "D/d50 = {:.1f} is below 5: the specimen is too few particles across to be representative",
+        result_.specimen_to_d50));
+
+  if (spec_.shape == SpecimenShape::cylinder)
+    cell_ = std::make_unique<CylinderCell>(0.5 * spec_.diameter, spec_.height, spec_.lateral_rings);
+  else
+    cell_ = std::make_unique<BoxCell>(spec_.diameter, spec_.diameter, spec_.height,
+                                      -0.5 * spec_.diameter, -0.5 * spec_.diameter, 0.0);
+  const double wall_e = spec_.material.young_modulus * spec_.wall_stiffness_ratio;
+  const WallMaterial platens{wall_e, spec_.wall_poisson_ratio, spec_.platen_friction, 0.0};
+  const WallMaterial lateral{wall_e, spec_.wall_poisson_ratio, spec_.lateral_friction, 0.0};
+
+  SimulationSettings set;
+  const double r_min = 0.5 * specimen.d_min;
+  set.time_step = spec_.timestep_fraction *
+                  hertz::rayleigh_time_step(r_min, spec_.material.density, spec_.material.young_modulus,
+                                            spec_.material.poisson_ratio);
+  set.skin = spec_.skin_fraction * r_min;
+  set.threads = spec_.threads;
+  set.local_damping = spec_.preparation_damping;
+  set.gravity = {0.0, 0.0, -spec_.gravity};
+  set.servo = spec_.servo;
+  result_.time_step = set.time_step;
+
+  ParticleMaterial prep = spec_.material;
+  prep.sliding_friction = spec_.preparation_friction;
+  if (options_.vtk_every > 0) std::filesystem::create_directories(options_.vtk_dir);
+  sim_ = std::make_unique<Simulation>(std::move(specimen.particles), particle_pair_coefficients(prep),
+                                      cell_->make_walls(spec_.material, platens, lateral), set);
+
+  grow();
+  result_.porosity_prepared = 1.0 - solid_volume(sim_->particles()) / cell_->volume(*sim_);
+  consolidate("consolidation");
+  // Restore the real friction and let the packing settle at sigma3 again.
+  sim_->particle_contact().friction = spec_.material.sliding_friction;
+  consolidate("consolidation");
+  result_.porosity_consolidated = 1.0 - solid_volume(sim_->particles()) / cell_->volume(*sim_);
+  result_.preparation_steps = sim_->steps_done();
+
+  shear();
+
+  for (const auto& r : result_.rows) result_.inertial_number_max = std::max(result_.inertial_number_max, r.inertial_number);
+  if (result_.inertial_number_max > kQuasiStaticInertialNumber)
+    result_.warnings.push_back(fmt::format(
+        "maximum inertial number {:.2e} exceeds {:.0e}: the shear is not quasi-static; lower "
+        "test.axial_strain_rate_per_s",
+        result_.inertial_number_max, kQuasiStaticInertialNumber));
+
+  TestCurve& c = result_.curve;
+  c.confining_pressure_kPa = spec_.confining_pressure / 1e3;
+  const bool middle = spec_.measurement == StrainMeasurement::middle_layers;
+  c.measurement = middle ? "middle_layers" : "global";
+  for (const auto& r : result_.rows) {
+    c.axial_strain.push_back(middle ? r.middle_axial_strain : r.axial_strain);
+    c.deviator_stress_kPa.push_back(r.deviator_kPa);
+    c.volumetric_strain.push_back(middle ? r.middle_volumetric_strain : r.volumetric_strain);
+    c.radial_strain.push_back(middle ? r.middle_radial_strain : r.radial_strain);
+  }
+  result_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result_;
+}
+
+}  // namespace
+
+TriaxialResult run_triaxial_test(const TriaxialSpec& spec, const TriaxialOptions& options) {
+  TestRun run(spec, options);
+  return run.run();
+}
+
+}  // namespace triaxcal::engine

@@ -1,0 +1,83 @@
+#pragma once
+// One consolidated drained triaxial compression test, as a laboratory runs
+// it (DESIGN.md section 4): generate the specimen, grow it to full size in
+// the cell (radius expansion at the preparation friction), consolidate it
+// isotropically to sigma3 with servo-controlled walls, restore the real
+// friction, then shear it at a constant axial strain rate with sigma3 held
+// on the lateral boundary, measuring global and middle-layer strains.
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/measure/test_curve.hpp"
+#include "engine/protocol/triaxial_spec.hpp"
+
+namespace triaxcal::engine {
+
+// One sampled state of the shear phase. Strains in the output convention
+// (compression and contraction positive), stresses in kPa.
+struct ShearRow {
+  double time_s = 0.0;
+  double axial_strain = 0.0;          // global, from the platen gap
+  double volumetric_strain = 0.0;     // global, from the enclosed volume
+  double radial_strain = 0.0;         // global, from volume and height
+  double middle_axial_strain = 0.0;   // middle three layers
+  double middle_volumetric_strain = 0.0;
+  double middle_radial_strain = 0.0;
+  double sigma1_kPa = 0.0;            // platen stress on the current cross-section
+  double sigma3_kPa = 0.0;            // mean lateral stress measured on the walls
+  double deviator_kPa = 0.0;          // q = sigma1 - sigma3
+  double middle_deviator_kPa = 0.0;   // q of the Love-Weber stress of the middle part
+  double middle_mean_stress_kPa = 0.0;
+  double porosity = 0.0;
+  double coordination = 0.0;
+  double inertial_number = 0.0;       // I = rate d50 sqrt(rho / p)
+};
+
+struct TriaxialProgress {
+  std::string phase;      // "growth", "consolidation", "shear"
+  double fraction = 0.0;  // of this phase, in [0, 1] (consolidation: of its step budget)
+  std::uint64_t steps = 0;
+  double axial_strain = 0.0;
+  double deviator_kPa = 0.0;
+};
+
+struct TriaxialOptions {
+  std::function<void(const TriaxialProgress&)> progress;  // called about 200 times a phase
+  std::function<bool()> cancelled;                       // polled; true stops the run
+  std::uint64_t vtk_every = 0;                           // 0: no snapshots
+  std::string vtk_dir;                                   // where snapshots go
+};
+
+struct TriaxialResult {
+  std::vector<ShearRow> rows;
+  TestCurve curve;  // rows in the spec's measurement (recording format)
+  std::size_t particles = 0;
+  double d50 = 0.0, d_min = 0.0, d_max = 0.0;  // final particle diameters [m]
+  double specimen_to_d50 = 0.0;                // D / d50 (box: side / d50)
+  double scale_factor = 0.0;                   // particle diameter / grading-curve diameter
+  double time_step = 0.0;                      // [s]
+  double porosity_prepared = 0.0;              // after radius expansion
+  double porosity_consolidated = 0.0;          // at the start of shear
+  double inertial_number_max = 0.0;
+  std::uint64_t preparation_steps = 0, shear_steps = 0;
+  double wall_seconds = 0.0;
+  std::vector<std::string> warnings;
+};
+
+// Thrown when TriaxialOptions::cancelled returns true.
+class RunCancelled : public std::runtime_error {
+ public:
+  RunCancelled() : std::runtime_error("run cancelled") {}
+};
+
+// Quasi-static limit of the inertial number (DESIGN.md section 4).
+inline constexpr double kQuasiStaticInertialNumber = 1e-3;
+
+// Throws InputError for an unusable spec, SimulationError when the run
+// cannot go on (preparation that never reaches sigma3, divergence).
+TriaxialResult run_triaxial_test(const TriaxialSpec& spec, const TriaxialOptions& options = {});
+
+}  // namespace triaxcal::engine
