@@ -12,6 +12,7 @@
 #include "cli/verbs.hpp"
 #include "engine/contact/materials.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/io/packing_io.hpp"
 #include "engine/measure/recording.hpp"
 #include "engine/measure/responses.hpp"
 #include "engine/protocol/triaxial_test.hpp"
@@ -73,6 +74,7 @@ nlohmann::json responses_json(const TriaxialResult& r) {
   j["preparation_steps"] = r.preparation_steps;
   j["shear_steps"] = r.shear_steps;
   j["wall_seconds"] = r.wall_seconds;
+  j["shear_particle_steps_per_s"] = r.shear_particle_steps_per_s;
   j["time_step_s"] = r.time_step;
   j["d50_mm"] = r.d50 * 1e3;
   j["specimen_to_d50"] = r.specimen_to_d50;
@@ -101,6 +103,9 @@ struct SimulateArgs {
   std::string out;
   std::uint64_t vtk = 0;
   int threads = 0;
+  std::string packing;         // start from this packing (box specimens)
+  bool no_consolidation = false;
+  std::string export_packing;  // write the packing at the start of shear
 };
 
 void simulate(const SimulateArgs& a) {
@@ -119,6 +124,14 @@ void simulate(const SimulateArgs& a) {
   options.cancelled = [] { return interrupted(); };
   options.vtk_every = a.vtk;
   options.vtk_dir = (std::filesystem::path(a.out) / "vtk").string();
+  engine::Packing packing;
+  if (!a.packing.empty()) {
+    packing = engine::read_packing(a.packing);
+    options.initial_packing = &packing;
+  }
+  options.consolidate = !a.no_consolidation;
+  if (!a.export_packing.empty())
+    options.on_shear_start = [&](const engine::Packing& p) { engine::write_packing(a.export_packing, p); };
   TriaxialResult r;
   try {
     r = engine::run_triaxial_test(spec, options);
@@ -148,6 +161,13 @@ void add_simulate_verb(CLI::App& app) {
   verb->add_option("--out", args->out, "output folder for curve.csv and responses.json")->required();
   verb->add_option("--vtk", args->vtk, "write a particle snapshot (VTK) every N steps into OUT/vtk");
   verb->add_option("--threads", args->threads, "OpenMP threads (overrides run.threads)")->check(CLI::Range(1, 256));
+  verb->add_option("--packing", args->packing,
+                   "start from this packing (x y z r per line, `# walls` header; box specimens)")
+      ->check(CLI::ExistingFile);
+  verb->add_flag("--no-consolidation", args->no_consolidation,
+                 "with --packing: shear straight away (the packing is already at sigma3)");
+  verb->add_option("--export-packing", args->export_packing,
+                   "write the packing at the start of shear to this file (same format as --packing)");
   verb->callback([args] { simulate(*args); });
 }
 

@@ -59,4 +59,17 @@ std::vector<double> sample_diameters(const std::vector<PsdPoint>& psd, std::size
   return out;
 }
 
+double mass_median_diameter(std::vector<double> d) {
+  if (d.empty()) return 0.0;
+  std::sort(d.begin(), d.end());
+  double total = 0.0;
+  for (double v : d) total += v * v * v;
+  double acc = 0.0;
+  for (double v : d) {
+    acc += v * v * v;
+    if (acc >= 0.5 * total) return v;
+  }
+  return d.back();
+}
+
 }  // namespace triaxcal::engine

@@ -27,4 +27,8 @@ double diameter_at_fraction(const std::vector<PsdPoint>& psd, double fraction);
 std::vector<double> sample_diameters(const std::vector<PsdPoint>& psd, std::size_t count,
                                      std::mt19937_64& rng);
 
+// Mass-median diameter of a set of spheres: half the total mass is in
+// spheres of this diameter or smaller (d50 of the grading by mass).
+double mass_median_diameter(std::vector<double> diameters);
+
 }  // namespace triaxcal::engine

@@ -45,18 +45,6 @@ class PlacementGrid {
   std::unordered_map<long long, std::vector<std::size_t>> cells_;
 };
 
-double mass_median(std::vector<double> d) {
-  std::sort(d.begin(), d.end());
-  double total = 0.0;
-  for (double v : d) total += v * v * v;
-  double acc = 0.0;
-  for (double v : d) {
-    acc += v * v * v;
-    if (acc >= 0.5 * total) return v;
-  }
-  return d.back();
-}
-
 }  // namespace
 
 GeneratedSpecimen generate_specimen(const TriaxialSpec& spec) {
@@ -79,7 +67,7 @@ GeneratedSpecimen generate_specimen(const TriaxialSpec& spec) {
   GeneratedSpecimen out;
   out.initial_size_ratio = kPlacementSizeRatio;
   out.scale_factor = scale;
-  out.d50 = mass_median(d);
+  out.d50 = mass_median_diameter(d);
   out.d_min = d.back();
   out.d_max = d.front();
   out.volume = volume;

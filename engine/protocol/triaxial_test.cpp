@@ -210,6 +210,19 @@ void TestRun::shear() {
   id_to_index_.assign(p.size(), 0);
   for (std::size_t i = 0; i < p.size(); ++i) id_to_index_[static_cast<std::size_t>(p.id[i])] = i;
 
+  if (options_.on_shear_start) {
+    Packing now;
+    for (std::size_t i = 0; i < p.size(); ++i) now.spheres.push_back({p.position(i), p.radius[i]});
+    const auto& bx = sim.walls();
+    auto coord = [&](std::size_t w, int d) {
+      const Vec3& q = std::get<PlaneGeometry>(bx[w].geometry).point;
+      return d == 0 ? q.x : (d == 1 ? q.y : q.z);
+    };
+    if (spec_.shape == SpecimenShape::box)
+      now.walls = std::array<double, 6>{coord(BoxCell::kXMin, 0), coord(BoxCell::kXMax, 0), coord(BoxCell::kYMin, 1),
+                                        coord(BoxCell::kYMax, 1), coord(kBottomPlaten, 2), coord(kTopPlaten, 2)};
+    options_.on_shear_start(now);
+  }
   sim.walls()[kTopPlaten].velocity = {0.0, 0.0, -spec_.axial_strain_rate * h0};
   const double dt = sim.settings().time_step;
   const auto total = static_cast<std::uint64_t>(std::ceil(spec_.final_axial_strain / (spec_.axial_strain_rate * dt)));
@@ -217,6 +230,7 @@ void TestRun::shear() {
   const double time0 = sim.time();
   result_.rows.push_back(sample(h0, v0, gauge, time0));
   last_report_ = -1;
+  const auto shear_t0 = std::chrono::steady_clock::now();
   for (std::uint64_t s = 1; s <= total; ++s) {
     step();
     if (s % every == 0 || s == total) {
@@ -227,35 +241,58 @@ void TestRun::shear() {
     }
   }
   result_.shear_steps = total;
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - shear_t0).count();
+  result_.shear_particle_steps_per_s = static_cast<double>(p.size()) * static_cast<double>(total) / secs;
 }
 
 TriaxialResult TestRun::run() {
   const auto t0 = std::chrono::steady_clock::now();
-  validate_psd(spec_.psd);
   validate(spec_.material);
-  GeneratedSpecimen specimen = generate_specimen(spec_);
-  result_.particles = specimen.particles.size();
-  result_.d50 = specimen.d50;
-  result_.d_min = specimen.d_min;
-  result_.d_max = specimen.d_max;
-  result_.scale_factor = specimen.scale_factor;
-  result_.specimen_to_d50 = spec_.diameter / specimen.d50;
+  Particles particles;
+  double side = spec_.diameter;
+  if (options_.initial_packing) {
+    const Packing& pk = *options_.initial_packing;
+    if (spec_.shape != SpecimenShape::box) throw InputError("a packing file needs specimen.shape = \"box\"");
+    if (!pk.walls) throw InputError("the packing file has no `# walls xmin xmax ymin ymax zmin zmax` header");
+    const auto& w = *pk.walls;
+    std::vector<double> d;
+    for (const auto& sp : pk.spheres) {
+      particles.add(sp.centre, sp.radius, spec_.material.density);
+      d.push_back(2.0 * sp.radius);
+    }
+    result_.d50 = mass_median_diameter(d);
+    result_.d_min = *std::min_element(d.begin(), d.end());
+    result_.d_max = *std::max_element(d.begin(), d.end());
+    result_.scale_factor = 1.0;
+    side = std::min(w[1] - w[0], w[3] - w[2]);
+    cell_ = std::make_unique<BoxCell>(w[1] - w[0], w[3] - w[2], w[5] - w[4], w[0], w[2], w[4]);
+  } else {
+    validate_psd(spec_.psd);
+    GeneratedSpecimen specimen = generate_specimen(spec_);
+    particles = std::move(specimen.particles);
+    result_.d50 = specimen.d50;
+    result_.d_min = specimen.d_min;
+    result_.d_max = specimen.d_max;
+    result_.scale_factor = specimen.scale_factor;
+    if (spec_.shape == SpecimenShape::cylinder)
+      cell_ = std::make_unique<CylinderCell>(0.5 * spec_.diameter, spec_.height, spec_.lateral_rings);
+    else
+      cell_ = std::make_unique<BoxCell>(spec_.diameter, spec_.diameter, spec_.height, -0.5 * spec_.diameter,
+                                        -0.5 * spec_.diameter, 0.0);
+  }
+  result_.particles = particles.size();
+  result_.specimen_to_d50 = side / result_.d50;
   if (result_.specimen_to_d50 < 5.0)
     result_.warnings.push_back(fmt::format(
         "D/d50 = {:.1f} is below 5: the specimen is too few particles across to be representative",
         result_.specimen_to_d50));
 
-  if (spec_.shape == SpecimenShape::cylinder)
-    cell_ = std::make_unique<CylinderCell>(0.5 * spec_.diameter, spec_.height, spec_.lateral_rings);
-  else
-    cell_ = std::make_unique<BoxCell>(spec_.diameter, spec_.diameter, spec_.height,
-                                      -0.5 * spec_.diameter, -0.5 * spec_.diameter, 0.0);
   const double wall_e = spec_.material.young_modulus * spec_.wall_stiffness_ratio;
   const WallMaterial platens{wall_e, spec_.wall_poisson_ratio, spec_.platen_friction, 0.0};
   const WallMaterial lateral{wall_e, spec_.wall_poisson_ratio, spec_.lateral_friction, 0.0};
 
   SimulationSettings set;
-  const double r_min = 0.5 * specimen.d_min;
+  const double r_min = 0.5 * result_.d_min;
   set.time_step = spec_.timestep_fraction *
                   hertz::rayleigh_time_step(r_min, spec_.material.density, spec_.material.young_modulus,
                                             spec_.material.poisson_ratio);
@@ -269,15 +306,25 @@ TriaxialResult TestRun::run() {
   ParticleMaterial prep = spec_.material;
   prep.sliding_friction = spec_.preparation_friction;
   if (options_.vtk_every > 0) std::filesystem::create_directories(options_.vtk_dir);
-  sim_ = std::make_unique<Simulation>(std::move(specimen.particles), particle_pair_coefficients(prep),
+  sim_ = std::make_unique<Simulation>(std::move(particles), particle_pair_coefficients(prep),
                                       cell_->make_walls(spec_.material, platens, lateral), set);
 
+  if (options_.initial_packing) {
+    result_.porosity_prepared = 1.0 - solid_volume(sim_->particles()) / cell_->volume(*sim_);
+    if (options_.consolidate) {
+      consolidate("consolidation");
+      sim_->particle_contact().friction = spec_.material.sliding_friction;
+      consolidate("consolidation");
+    }
+    sim_->particle_contact().friction = spec_.material.sliding_friction;
+  } else {
   grow();
   result_.porosity_prepared = 1.0 - solid_volume(sim_->particles()) / cell_->volume(*sim_);
   consolidate("consolidation");
   // Restore the real friction and let the packing settle at sigma3 again.
   sim_->particle_contact().friction = spec_.material.sliding_friction;
   consolidate("consolidation");
+  }
   result_.porosity_consolidated = 1.0 - solid_volume(sim_->particles()) / cell_->volume(*sim_);
   result_.preparation_steps = sim_->steps_done();
 

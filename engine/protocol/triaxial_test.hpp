@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/io/packing_io.hpp"
 #include "engine/measure/test_curve.hpp"
 #include "engine/protocol/triaxial_spec.hpp"
 
@@ -49,10 +50,20 @@ struct TriaxialOptions {
   std::function<bool()> cancelled;                       // polled; true stops the run
   std::uint64_t vtk_every = 0;                           // 0: no snapshots
   std::string vtk_dir;                                   // where snapshots go
+  // Start from this packing (spheres at full size, a `walls` header giving
+  // the box) instead of generating one; needs specimen.shape = box, and
+  // skips the radius expansion. The spec's PSD, size and count are unused.
+  const Packing* initial_packing = nullptr;
+  // false: shear straight away (the packing is already at sigma3).
+  bool consolidate = true;
+  // Called with the packing at the start of shear (after consolidation).
+  std::function<void(const Packing&)> on_shear_start;
 };
 
 struct TriaxialResult {
   std::vector<ShearRow> rows;
+  // Throughput of the shear phase: particles x steps / its wall time.
+  double shear_particle_steps_per_s = 0.0;
   TestCurve curve;  // rows in the spec's measurement (recording format)
   std::size_t particles = 0;
   double d50 = 0.0, d_min = 0.0, d_max = 0.0;  // final particle diameters [m]
