@@ -127,16 +127,15 @@ void TestRun::consolidate(const char* phase) {
     sum[kBottomPlaten] += sim_->walls()[kBottomPlaten].normal_force / area;
     sum[kTopPlaten] += sim_->walls()[kTopPlaten].normal_force / area;
     const auto lateral = cell_->lateral_stresses(*sim_);
-    const auto servo = cell_->servo_walls();
-    for (std::size_t k = 0; k < servo.size(); ++k) sum[servo[k]] += lateral[servo[k] - TriaxialCell::first_lateral()];
+    for (std::size_t k = 0; k < lateral.size(); ++k) sum[TriaxialCell::first_lateral() + k] += lateral[k];
     if (++in_window < window) continue;
     bool ok = true;
-    for (std::size_t w = 0; w < walls; ++w) {
-      const bool servoed = w == kTopPlaten || w == kBottomPlaten ||
-                           std::find(servo.begin(), servo.end(), w) != servo.end();
-      if (servoed && std::abs(sum[w] / in_window - s3) > spec_.consolidation_tolerance * s3) ok = false;
-    }
+    // Every wall, fixed ones included: a box's fixed walls must balance too.
+    for (std::size_t w = 0; w < walls; ++w)
+      if (std::abs(sum[w] / in_window - s3) > spec_.consolidation_tolerance * s3) ok = false;
     good_windows = ok ? good_windows + 1 : 0;
+    result_.consolidated_wall_stress.assign(walls, 0.0);
+    for (std::size_t w = 0; w < walls; ++w) result_.consolidated_wall_stress[w] = sum[w] / in_window;
     std::fill(sum.begin(), sum.end(), 0.0);
     in_window = 0;
     check_cancelled();
@@ -241,6 +240,9 @@ void TestRun::shear() {
     }
   }
   result_.shear_steps = total;
+  for (const auto& w : sim.walls()) result_.wall_names.push_back(w.name);
+  if (const auto* cyl = dynamic_cast<const CylinderCell*>(cell_.get()))
+    for (int k = 0; k < cyl->rings(); ++k) result_.final_ring_radii.push_back(CylinderCell::ring_radius(sim, k));
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - shear_t0).count();
   result_.shear_particle_steps_per_s = static_cast<double>(p.size()) * static_cast<double>(total) / secs;
 }

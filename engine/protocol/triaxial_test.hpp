@@ -74,6 +74,13 @@ struct TriaxialResult {
   double porosity_consolidated = 0.0;          // at the start of shear
   double inertial_number_max = 0.0;
   std::uint64_t preparation_steps = 0, shear_steps = 0;
+  // Window-mean stress on each wall at the end of consolidation [Pa]
+  // (platens first, then the lateral walls or rings), and the names.
+  std::vector<double> consolidated_wall_stress;
+  std::vector<std::string> wall_names;
+  // Radius of each lateral ring at the end of shear [m] (cylinder only):
+  // a barrelled specimen has wider middle rings.
+  std::vector<double> final_ring_radii;
   double wall_seconds = 0.0;
   std::vector<std::string> warnings;
 };

@@ -1,0 +1,103 @@
+// The triaxial test end to end at a small size (issue 3's checks): a
+// 20 x 40 mm cylinder of 1,200 spheres, sheared at 2 /s to 12 %.
+#include "engine/protocol/triaxial_test.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "engine/measure/responses.hpp"
+
+using namespace triaxcal::engine;
+
+namespace {
+
+TriaxialSpec small_dense_spec() {
+  TriaxialSpec s = TriaxialSpec::from_table_defaults();
+  s.material.young_modulus = 1.0e8;
+  s.material.sliding_friction = 0.5;
+  s.material.rolling_friction = 0.3;
+  s.material.rolling_model = RollingModel::epsd2;
+  s.shape = SpecimenShape::cylinder;
+  s.diameter = 0.020;
+  s.height = 0.040;
+  s.particle_count = 1200;
+  s.porosity = 0.37;
+  s.psd = {{0.25e-3, 0.0}, {0.35e-3, 0.5}, {0.5e-3, 1.0}};
+  s.preparation_friction = 0.05;  // a dense packing
+  s.platen_friction = 0.5;
+  s.lateral_rings = 8;
+  s.confining_pressure = 1.0e5;
+  s.axial_strain_rate = 2.0;
+  s.final_axial_strain = 0.12;
+  s.measurement = StrainMeasurement::middle_layers;
+  s.output_rows = 120;
+  s.seed = 3;
+  return s;
+}
+
+const TriaxialResult& dense_rough_result() {
+  static const TriaxialResult r = run_triaxial_test(small_dense_spec());
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("consolidation holds sigma3 within 1 % on every ring and platen", "[protocol][triaxial]") {
+  const TriaxialResult& r = dense_rough_result();
+  REQUIRE(r.consolidated_wall_stress.size() == 2 + 8);
+  for (std::size_t w = 0; w < r.consolidated_wall_stress.size(); ++w) {
+    INFO(r.wall_names[w] << " holds " << r.consolidated_wall_stress[w] << " Pa");
+    CHECK(std::abs(r.consolidated_wall_stress[w] - 1.0e5) <= 0.01 * 1.0e5);
+  }
+  // The first sampled row of shear is at sigma3 too.
+  CHECK(r.rows.front().sigma3_kPa == Approx(100.0).epsilon(0.01));
+}
+
+TEST_CASE("a dense specimen peaks, then dilates; rolling resistance raises the peak", "[protocol][triaxial]") {
+  const TriaxialResult& r = dense_rough_result();
+  const Responses with_rolling = compute_responses(r.curve);
+  INFO("phi_peak " << with_rolling.phi_peak_deg << " psi_max " << with_rolling.psi_max_deg << " phi_cs "
+                   << with_rolling.phi_cs_deg);
+  CHECK(with_rolling.phi_peak_deg > 30.0);
+  CHECK(with_rolling.phi_peak_deg < 50.0);
+  CHECK(with_rolling.psi_max_deg > 0.0);
+  CHECK(with_rolling.phi_cs_deg < with_rolling.phi_peak_deg);
+  CHECK(r.inertial_number_max < kQuasiStaticInertialNumber);
+
+  TriaxialSpec no_rolling = small_dense_spec();
+  no_rolling.material.rolling_friction = 0.0;
+  const Responses without = compute_responses(run_triaxial_test(no_rolling).curve);
+  INFO("phi_peak without rolling resistance " << without.phi_peak_deg);
+  CHECK(without.phi_peak_deg < with_rolling.phi_peak_deg - 1.0);
+}
+
+TEST_CASE("rough platens make the specimen barrel; smooth platens keep it uniform", "[protocol][triaxial]") {
+  // End restraint: friction on the platens holds the ends, so the middle
+  // rings move out further (barrelling) and the middle part, free of the
+  // restrained end zones, dilates more than the specimen as a whole.
+  const TriaxialResult& rough = dense_rough_result();
+  const auto& radii = rough.final_ring_radii;
+  REQUIRE(radii.size() == 8);
+  const double middle = 0.5 * (radii[3] + radii[4]);
+  const double ends = 0.5 * (radii[0] + radii[7]);
+  INFO("middle ring radius " << middle << " end ring radius " << ends);
+  CHECK(middle > ends);
+  const ShearRow& end_rough = rough.rows.back();
+  INFO("rough: global eps_v " << end_rough.volumetric_strain << " middle eps_v " << end_rough.middle_volumetric_strain);
+  CHECK(end_rough.middle_volumetric_strain < end_rough.volumetric_strain - 0.005);
+
+  TriaxialSpec smooth_spec = small_dense_spec();
+  smooth_spec.platen_friction = 0.0;
+  const TriaxialResult smooth = run_triaxial_test(smooth_spec);
+  // Stated tolerance: 0.01 in volumetric strain at every sampled row (the
+  // middle part is a few particles high, so it scatters about the global
+  // measure by a few 1e-3 even under uniform deformation).
+  double worst = 0.0;
+  for (const auto& row : smooth.rows)
+    worst = std::max(worst, std::abs(row.middle_volumetric_strain - row.volumetric_strain));
+  INFO("smooth platens: largest |middle - global| eps_v difference " << worst);
+  CHECK(worst < 0.01);
+  const double smooth_bulge = 0.5 * (smooth.final_ring_radii[3] + smooth.final_ring_radii[4]) -
+                              0.5 * (smooth.final_ring_radii[0] + smooth.final_ring_radii[7]);
+  CHECK(smooth_bulge < middle - ends);
+}
