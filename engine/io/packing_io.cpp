@@ -58,8 +58,9 @@ void write_packing(const std::string& path, const Packing& packing) {
   {
     std::ofstream out(tmp);
     if (!out) throw InputError(path + ": cannot write packing file");
-    out.precision(10);
-    out << std::scientific;
+    // 17 significant digits: every double reads back exactly, so a stored
+    // packing reproduces a run bit for bit.
+    out.precision(17);
     out << "# N " << packing.spheres.size() << "\n";
     if (packing.walls) {
       const auto& w = *packing.walls;

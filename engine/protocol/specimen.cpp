@@ -47,19 +47,38 @@ class PlacementGrid {
 
 }  // namespace
 
-GeneratedSpecimen generate_specimen(const TriaxialSpec& spec) {
-  if (spec.particle_count < 1) throw InputError("specimen.particle_count must be at least 1");
-  std::mt19937_64 rng(spec.seed);
-  std::vector<double> d = sample_diameters(spec.psd, static_cast<std::size_t>(spec.particle_count), rng);
-
-  const bool cylinder = spec.shape == SpecimenShape::cylinder;
+namespace {
+double cell_volume(const TriaxialSpec& spec) {
   const double half = 0.5 * spec.diameter;
-  const double volume = cylinder ? std::numbers::pi * half * half * spec.height
-                                 : spec.diameter * spec.diameter * spec.height;
+  return spec.shape == SpecimenShape::cylinder ? std::numbers::pi * half * half * spec.height
+                                               : spec.diameter * spec.diameter * spec.height;
+}
+
+// s³ * solid = (1 - n) V fixes the scale of the grading curve.
+double scale_for(const TriaxialSpec& spec, const std::vector<double>& d) {
   double solid = 0.0;
   for (double v : d) solid += std::numbers::pi / 6.0 * v * v * v;
-  // s³ * solid = (1 - n) V fixes the scale of the grading curve.
-  const double scale = std::cbrt((1.0 - spec.porosity) * volume / solid);
+  return std::cbrt((1.0 - spec.porosity) * cell_volume(spec) / solid);
+}
+
+std::vector<double> draw_diameters(const TriaxialSpec& spec, std::mt19937_64& rng) {
+  if (spec.particle_count < 1) throw InputError("specimen.particle_count must be at least 1");
+  return sample_diameters(spec.psd, static_cast<std::size_t>(spec.particle_count), rng);
+}
+}  // namespace
+
+double specimen_scale_factor(const TriaxialSpec& spec) {
+  std::mt19937_64 rng(spec.seed);
+  return scale_for(spec, draw_diameters(spec, rng));
+}
+
+GeneratedSpecimen generate_specimen(const TriaxialSpec& spec) {
+  std::mt19937_64 rng(spec.seed);
+  std::vector<double> d = draw_diameters(spec, rng);
+  const bool cylinder = spec.shape == SpecimenShape::cylinder;
+  const double half = 0.5 * spec.diameter;
+  const double volume = cell_volume(spec);
+  const double scale = scale_for(spec, d);
   for (double& v : d) v *= scale;
   // Largest first: big spheres find room while the cell is empty.
   std::sort(d.begin(), d.end(), std::greater<>());

@@ -28,4 +28,7 @@ inline constexpr double kPlacementSizeRatio = 0.55;
 // Deterministic for a given spec (the seed draws both sizes and places).
 GeneratedSpecimen generate_specimen(const TriaxialSpec& spec);
 
+// The scale factor generate_specimen chooses, without placing anything.
+double specimen_scale_factor(const TriaxialSpec& spec);
+
 }  // namespace triaxcal::engine

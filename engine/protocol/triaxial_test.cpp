@@ -18,6 +18,9 @@
 namespace triaxcal::engine {
 namespace {
 
+// Ends a run once its packing is prepared (prepare_packing).
+struct PreparedOnly {};
+
 // Consolidation is judged on stresses averaged over windows this many
 // servo time constants long (a servo corrects `relaxation` of its error a
 // step, so its time constant is 1 / relaxation steps).
@@ -48,6 +51,9 @@ class TestRun {
 
  private:
   void step();
+  std::unique_ptr<TriaxialCell> make_cell(const Packing* packing) const;
+  void build(Particles particles, const Packing* packing);
+  Packing prepare();
   void grow();
   void consolidate(const char* phase);
   void shear();
@@ -63,6 +69,7 @@ class TestRun {
   std::unique_ptr<Simulation> sim_;
   TriaxialResult result_;
   std::vector<std::size_t> id_to_index_;  // storage index of each particle id
+  double size_ratio_ = 1.0;               // particle radius now / final radius
   int last_report_ = -1;
 };
 
@@ -247,54 +254,26 @@ void TestRun::shear() {
   result_.shear_particle_steps_per_s = static_cast<double>(p.size()) * static_cast<double>(total) / secs;
 }
 
-TriaxialResult TestRun::run() {
-  const auto t0 = std::chrono::steady_clock::now();
-  validate(spec_.material);
-  Particles particles;
-  double side = spec_.diameter;
-  if (options_.initial_packing) {
-    const Packing& pk = *options_.initial_packing;
-    if (spec_.shape != SpecimenShape::box) throw InputError("a packing file needs specimen.shape = \"box\"");
-    if (!pk.walls) throw InputError("the packing file has no `# walls xmin xmax ymin ymax zmin zmax` header");
-    const auto& w = *pk.walls;
-    std::vector<double> d;
-    for (const auto& sp : pk.spheres) {
-      particles.add(sp.centre, sp.radius, spec_.material.density);
-      d.push_back(2.0 * sp.radius);
-    }
-    result_.d50 = mass_median_diameter(d);
-    result_.d_min = *std::min_element(d.begin(), d.end());
-    result_.d_max = *std::max_element(d.begin(), d.end());
-    result_.scale_factor = 1.0;
-    side = std::min(w[1] - w[0], w[3] - w[2]);
-    cell_ = std::make_unique<BoxCell>(w[1] - w[0], w[3] - w[2], w[5] - w[4], w[0], w[2], w[4]);
-  } else {
-    validate_psd(spec_.psd);
-    GeneratedSpecimen specimen = generate_specimen(spec_);
-    particles = std::move(specimen.particles);
-    result_.d50 = specimen.d50;
-    result_.d_min = specimen.d_min;
-    result_.d_max = specimen.d_max;
-    result_.scale_factor = specimen.scale_factor;
-    if (spec_.shape == SpecimenShape::cylinder)
-      cell_ = std::make_unique<CylinderCell>(0.5 * spec_.diameter, spec_.height, spec_.lateral_rings);
-    else
-      cell_ = std::make_unique<BoxCell>(spec_.diameter, spec_.diameter, spec_.height, -0.5 * spec_.diameter,
-                                        -0.5 * spec_.diameter, 0.0);
+std::unique_ptr<TriaxialCell> TestRun::make_cell(const Packing* packing) const {
+  if (spec_.shape == SpecimenShape::cylinder)
+    return std::make_unique<CylinderCell>(0.5 * spec_.diameter, spec_.height, spec_.lateral_rings);
+  if (packing && packing->walls) {
+    const auto& w = *packing->walls;
+    return std::make_unique<BoxCell>(w[1] - w[0], w[3] - w[2], w[5] - w[4], w[0], w[2], w[4]);
   }
-  result_.particles = particles.size();
-  result_.specimen_to_d50 = side / result_.d50;
-  if (result_.specimen_to_d50 < 5.0)
-    result_.warnings.push_back(fmt::format(
-        "D/d50 = {:.1f} is below 5: the specimen is too few particles across to be representative",
-        result_.specimen_to_d50));
+  return std::make_unique<BoxCell>(spec_.diameter, spec_.diameter, spec_.height, -0.5 * spec_.diameter,
+                                   -0.5 * spec_.diameter, 0.0);
+}
 
+void TestRun::build(Particles particles, const Packing* packing) {
+  cell_ = make_cell(packing);
   const double wall_e = spec_.material.young_modulus * spec_.wall_stiffness_ratio;
   const WallMaterial platens{wall_e, spec_.wall_poisson_ratio, spec_.platen_friction, 0.0};
   const WallMaterial lateral{wall_e, spec_.wall_poisson_ratio, spec_.lateral_friction, 0.0};
-
+  double d_min = INFINITY;
+  for (double r : particles.radius) d_min = std::min(d_min, 2.0 * r / size_ratio_);
   SimulationSettings set;
-  const double r_min = 0.5 * result_.d_min;
+  const double r_min = 0.5 * d_min;
   set.time_step = spec_.timestep_fraction *
                   hertz::rayleigh_time_step(r_min, spec_.material.density, spec_.material.young_modulus,
                                             spec_.material.poisson_ratio);
@@ -304,31 +283,77 @@ TriaxialResult TestRun::run() {
   set.gravity = {0.0, 0.0, -spec_.gravity};
   set.servo = spec_.servo;
   result_.time_step = set.time_step;
-
   ParticleMaterial prep = spec_.material;
   prep.sliding_friction = spec_.preparation_friction;
-  if (options_.vtk_every > 0) std::filesystem::create_directories(options_.vtk_dir);
   sim_ = std::make_unique<Simulation>(std::move(particles), particle_pair_coefficients(prep),
                                       cell_->make_walls(spec_.material, platens, lateral), set);
+}
 
-  if (options_.initial_packing) {
-    result_.porosity_prepared = 1.0 - solid_volume(sim_->particles()) / cell_->volume(*sim_);
-    if (options_.consolidate) {
-      consolidate("consolidation");
-      sim_->particle_contact().friction = spec_.material.sliding_friction;
-      consolidate("consolidation");
-    }
-    sim_->particle_contact().friction = spec_.material.sliding_friction;
-  } else {
+Packing TestRun::prepare() {
+  validate_psd(spec_.psd);
+  GeneratedSpecimen specimen = generate_specimen(spec_);
+  size_ratio_ = specimen.initial_size_ratio;
+  build(std::move(specimen.particles), nullptr);
   grow();
-  result_.porosity_prepared = 1.0 - solid_volume(sim_->particles()) / cell_->volume(*sim_);
-  consolidate("consolidation");
-  // Restore the real friction and let the packing settle at sigma3 again.
-  sim_->particle_contact().friction = spec_.material.sliding_friction;
-  consolidate("consolidation");
+  size_ratio_ = 1.0;
+  Packing out;
+  const Particles& p = sim_->particles();
+  for (std::size_t i = 0; i < p.size(); ++i) out.spheres.push_back({p.position(i), p.radius[i]});
+  if (const auto* box = dynamic_cast<const BoxCell*>(cell_.get())) {
+    (void)box;
+    out.walls = std::array<double, 6>{-0.5 * spec_.diameter, 0.5 * spec_.diameter, -0.5 * spec_.diameter,
+                                      0.5 * spec_.diameter, 0.0, spec_.height};
   }
+  return out;
+}
+
+TriaxialResult TestRun::run() {
+  const auto t0 = std::chrono::steady_clock::now();
+  validate(spec_.material);
+  if (options_.vtk_every > 0) std::filesystem::create_directories(options_.vtk_dir);
+  const bool generated = options_.initial_packing == nullptr;
+  if (!generated && spec_.shape == SpecimenShape::box && !options_.initial_packing->walls)
+    throw InputError("the packing has no `# walls xmin xmax ymin ymax zmin zmax` header");
+  Packing grown;
+  if (generated) {
+    grown = prepare();
+    if (options_.on_prepared) options_.on_prepared(grown);
+  }
+  // Every run, fresh or from a stored packing, starts from the packing at
+  // rest in a new simulation: so a cached packing gives the same numbers.
+  const Packing& start = generated ? grown : *options_.initial_packing;
+  Particles particles;
+  std::vector<double> d;
+  for (const auto& sp : start.spheres) {
+    particles.add(sp.centre, sp.radius, spec_.material.density);
+    d.push_back(2.0 * sp.radius);
+  }
+  if (d.empty()) throw InputError("the packing holds no particles");
+  result_.particles = particles.size();
+  result_.d50 = mass_median_diameter(d);
+  result_.d_min = *std::min_element(d.begin(), d.end());
+  result_.d_max = *std::max_element(d.begin(), d.end());
+  result_.scale_factor = generated || !spec_.psd.empty() ? specimen_scale_factor(spec_) : 1.0;
+  build(std::move(particles), &start);
+  const double side = spec_.shape == SpecimenShape::box && start.walls
+                          ? std::min((*start.walls)[1] - (*start.walls)[0], (*start.walls)[3] - (*start.walls)[2])
+                          : spec_.diameter;
+  result_.specimen_to_d50 = side / result_.d50;
+  if (result_.specimen_to_d50 < 5.0)
+    result_.warnings.push_back(fmt::format(
+        "D/d50 = {:.1f} is below 5: the specimen is too few particles across to be representative",
+        result_.specimen_to_d50));
+  result_.porosity_prepared = 1.0 - solid_volume(sim_->particles()) / cell_->volume(*sim_);
+
+  if (generated || options_.consolidate) {
+    consolidate("consolidation");
+    // Restore the real friction and let the packing settle at sigma3 again.
+    sim_->particle_contact().friction = spec_.material.sliding_friction;
+    consolidate("consolidation");
+  }
+  sim_->particle_contact().friction = spec_.material.sliding_friction;
   result_.porosity_consolidated = 1.0 - solid_volume(sim_->particles()) / cell_->volume(*sim_);
-  result_.preparation_steps = sim_->steps_done();
+  result_.preparation_steps = sim_->steps_done() + (options_.initial_packing && !options_.from_cache ? 0 : static_cast<std::uint64_t>(spec_.growth_steps));
 
   shear();
 
@@ -358,6 +383,18 @@ TriaxialResult TestRun::run() {
 TriaxialResult run_triaxial_test(const TriaxialSpec& spec, const TriaxialOptions& options) {
   TestRun run(spec, options);
   return run.run();
+}
+
+Packing prepare_packing(const TriaxialSpec& spec, const TriaxialOptions& options) {
+  Packing out;
+  TriaxialOptions o = options;
+  o.on_prepared = [&](const Packing& p) { out = p; throw PreparedOnly(); };
+  try {
+    TestRun run(spec, o);
+    run.run();
+  } catch (const PreparedOnly&) {
+  }
+  return out;
 }
 
 }  // namespace triaxcal::engine

@@ -58,6 +58,11 @@ struct TriaxialOptions {
   bool consolidate = true;
   // Called with the packing at the start of shear (after consolidation).
   std::function<void(const Packing&)> on_shear_start;
+  // Called with the grown packing at rest, before consolidation (the
+  // specimen cache stores it; pass it back as initial_packing with
+  // from_cache = true to skip the growth and get the same numbers).
+  std::function<void(const Packing&)> on_prepared;
+  bool from_cache = false;
 };
 
 struct TriaxialResult {
@@ -97,5 +102,9 @@ inline constexpr double kQuasiStaticInertialNumber = 1e-3;
 // Throws InputError for an unusable spec, SimulationError when the run
 // cannot go on (preparation that never reaches sigma3, divergence).
 TriaxialResult run_triaxial_test(const TriaxialSpec& spec, const TriaxialOptions& options = {});
+
+// Only the preparation: the generated specimen grown to full size in the
+// cell, at rest (what on_prepared receives).
+Packing prepare_packing(const TriaxialSpec& spec, const TriaxialOptions& options = {});
 
 }  // namespace triaxcal::engine

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
 
 #include "engine/measure/responses.hpp"
 
@@ -100,4 +101,31 @@ TEST_CASE("rough platens make the specimen barrel; smooth platens keep it unifor
   const double smooth_bulge = 0.5 * (smooth.final_ring_radii[3] + smooth.final_ring_radii[4]) -
                               0.5 * (smooth.final_ring_radii[0] + smooth.final_ring_radii[7]);
   CHECK(smooth_bulge < middle - ends);
+}
+
+TEST_CASE("a run from a stored packing gives the fresh run's numbers exactly", "[protocol][triaxial]") {
+  TriaxialSpec s = small_dense_spec();
+  s.particle_count = 500;
+  s.final_axial_strain = 0.02;
+  s.output_rows = 20;
+  const TriaxialResult fresh = run_triaxial_test(s);
+
+  // Through the text format, as the specimen cache stores it.
+  const Packing grown = prepare_packing(s);
+  const auto path = std::filesystem::temp_directory_path() / "triaxcal_cached_packing_test.txt";
+  write_packing(path.string(), grown);
+  const Packing stored = read_packing(path.string());
+  std::filesystem::remove(path);
+  TriaxialOptions o;
+  o.initial_packing = &stored;
+  o.from_cache = true;
+  const TriaxialResult cached = run_triaxial_test(s, o);
+
+  REQUIRE(cached.rows.size() == fresh.rows.size());
+  for (std::size_t k = 0; k < fresh.rows.size(); ++k) {
+    CHECK(cached.rows[k].deviator_kPa == fresh.rows[k].deviator_kPa);
+    CHECK(cached.rows[k].volumetric_strain == fresh.rows[k].volumetric_strain);
+  }
+  CHECK(cached.preparation_steps == fresh.preparation_steps);
+  CHECK(cached.porosity_consolidated == fresh.porosity_consolidated);
 }

@@ -1,0 +1,100 @@
+#pragma once
+// Design files (issue 4; DESIGN.md section 7): a base spec, factors with
+// levels, a design kind, seeds and confining pressures, expanded into the
+// runs of a study. The format (extend it, don't change it):
+//
+//   [study]
+//   name = "fujian-oat"
+//   kind = "oat"                      # oat | pairwise | factorial | lhs (calibrate, diagnose: later issues)
+//   seeds = [1, 2]
+//   confining_pressures_kPa = [100.0, 200.0, 300.0]
+//   # pairs = [["material.sliding_friction", "material.rolling_friction"]]   (pairwise; default all pairs)
+//   # samples = 40                                                           (lhs)
+//   # max_runs = 2000                                                        (refuse larger plans)
+//   [base.material] ...               # the base spec, as `triaxcal simulate` reads it, under base.
+//   [factors."material.rolling_friction"]
+//   levels = [0.1, 0.2, 0.3]          # or: min = 0.0, max = 0.4, count = 5
+//
+// Sections other than [study], [base.*] and [factors.*] (e.g. [calibration],
+// [diagnosis], [report]) are kept in `extra` for the verbs that read them.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "engine/protocol/triaxial_spec.hpp"
+
+namespace triaxcal::study {
+
+enum class DesignKind { oat, pairwise, factorial, lhs, calibrate, diagnose };
+std::string to_string(DesignKind k);
+
+struct Factor {
+  std::string key;             // a numeric parameter-table key, e.g. "material.rolling_friction"
+  std::vector<double> levels;  // in the key's units, ascending; lhs: {min, max}
+  double base = 0.0;           // the base spec's value (key units): the oat centre
+};
+
+struct Design {
+  std::string path;            // the file it was read from
+  std::string text;            // the file's text (stored with the study)
+  std::string name;
+  DesignKind kind = DesignKind::oat;
+  std::vector<std::uint64_t> seeds;
+  std::vector<double> confining_pressures_kPa;
+  std::vector<std::pair<std::string, std::string>> pairs;  // pairwise (empty: all pairs)
+  int samples = 0;                                          // lhs
+  std::int64_t max_runs = 0;                                // 0: no limit
+  engine::TriaxialSpec base;                                // confining pressure from the list above
+  std::vector<Factor> factors;                              // in file order
+  toml::table extra;                                        // other top-level sections, as read
+};
+
+// Reads and validates a design; throws engine::InputError naming the file,
+// line and key at fault (unknown keys, levels outside a parameter's declared
+// range, duplicate factors, a plan larger than max_runs, ...).
+Design read_design_file(const std::string& path);
+Design design_from_text(const std::string& text, const std::string& source_name);
+
+// A design point: a value (key units) for each factor it sets; factors it
+// does not name stay at base.
+struct DesignPoint {
+  std::map<std::string, double> values;
+};
+
+// The design points, without repetition, in a deterministic order:
+//   oat: the base point, then for each factor its non-base levels (1 + k(n-1) points);
+//   pairwise: for each pair (listed or all), the full n_a x n_b grid with the
+//     others at base; grids share the base point and any repeated point;
+//   factorial: the full grid of all factors;
+//   lhs: `samples` points of a Latin hypercube over [min, max] of each factor,
+//     from a generator seeded with the design name (reproducible).
+std::vector<DesignPoint> design_points(const Design& design);
+
+// One run: a design point at one confining pressure and one seed.
+struct RunSpec {
+  std::string key;             // run_key(spec)
+  int point = 0;               // index into design_points
+  engine::TriaxialSpec spec;   // complete inputs of the run
+  std::map<std::string, double> values;  // the point's factor values (key units)
+  std::uint64_t seed = 0;
+  double confining_pressure_kPa = 0.0;
+};
+
+// Every run of the design: points x confining pressures x seeds, in that
+// nesting order. Throws InputError when max_runs is set and exceeded.
+std::vector<RunSpec> expand_runs(const Design& design);
+
+// The identity of a run: a hash (hex SHA-1) of the canonical spec text
+// with the engine version, leaving out inputs that do not change results
+// (run.threads: results are identical for any thread count).
+std::string run_key(const engine::TriaxialSpec& spec);
+
+// The identity of a run's prepared specimen (packing cache): a hash of
+// what the packing depends on (PSD, count, porosity, seed, geometry,
+// material and preparation settings) — not the shear settings.
+std::string packing_key(const engine::TriaxialSpec& spec);
+
+}  // namespace triaxcal::study
