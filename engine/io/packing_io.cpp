@@ -9,9 +9,8 @@
 
 namespace triaxcal::engine {
 
-Packing read_packing(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open packing file");
+namespace {
+Packing parse_stream(std::istream& in, const std::string& path) {
   Packing out;
   std::string line;
   int line_no = 0;
@@ -51,6 +50,32 @@ Packing read_packing(const std::string& path) {
   if (out.spheres.empty()) throw InputError(path + ": no spheres in packing file");
   return out;
 }
+}  // namespace
+
+Packing read_packing(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open packing file");
+  return parse_stream(in, path);
+}
+
+Packing parse_packing(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  return parse_stream(in, source);
+}
+
+std::string format_packing(const Packing& packing) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "# N " << packing.spheres.size() << "\n";
+  if (packing.walls) {
+    out << "# walls xmin xmax ymin ymax zmin zmax";
+    for (double v : *packing.walls) out << ' ' << v;
+    out << "\n";
+  }
+  for (const auto& s : packing.spheres)
+    out << s.centre.x << ' ' << s.centre.y << ' ' << s.centre.z << ' ' << s.radius << "\n";
+  return out.str();
+}
 
 void write_packing(const std::string& path, const Packing& packing) {
   // Write to a temporary file and rename, so a crash never leaves half a file.
@@ -58,18 +83,7 @@ void write_packing(const std::string& path, const Packing& packing) {
   {
     std::ofstream out(tmp);
     if (!out) throw InputError(path + ": cannot write packing file");
-    // 17 significant digits: every double reads back exactly, so a stored
-    // packing reproduces a run bit for bit.
-    out.precision(17);
-    out << "# N " << packing.spheres.size() << "\n";
-    if (packing.walls) {
-      const auto& w = *packing.walls;
-      out << "# walls xmin xmax ymin ymax zmin zmax";
-      for (double v : w) out << ' ' << v;
-      out << "\n";
-    }
-    for (const auto& s : packing.spheres)
-      out << s.centre.x << ' ' << s.centre.y << ' ' << s.centre.z << ' ' << s.radius << "\n";
+    out << format_packing(packing);
     if (!out) throw InputError(path + ": write failed");
   }
   std::filesystem::rename(tmp, path);

@@ -23,6 +23,13 @@ struct Packing {
 
 // Throws InputError naming the file and line at fault.
 Packing read_packing(const std::string& path);
+// The same from text in memory; `source` names it in errors.
+Packing parse_packing(const std::string& text, const std::string& source);
+
+// The file's text: 17 significant digits, so every double reads back
+// exactly and a stored packing reproduces a run bit for bit.
+std::string format_packing(const Packing& packing);
+// Writes atomically (temporary file, then rename).
 void write_packing(const std::string& path, const Packing& packing);
 
 }  // namespace triaxcal::engine
