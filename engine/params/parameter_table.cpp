@@ -157,7 +157,10 @@ std::string parameter_table_markdown() {
     } else {
       out << p.default_value << " | [" << p.min << ", " << p.max << "]";
     }
-    out << " | " << p.meaning << " |\n";
+    std::string meaning(p.meaning);  // a '|' would end the table cell
+    for (std::size_t at = meaning.find('|'); at != std::string::npos; at = meaning.find('|', at + 2))
+      meaning.replace(at, 1, "\\|");
+    out << " | " << meaning << " |\n";
   }
   return out.str();
 }
