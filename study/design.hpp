@@ -47,6 +47,7 @@ struct Design {
   std::vector<std::pair<std::string, std::string>> pairs;  // pairwise (empty: all pairs)
   int samples = 0;                                          // lhs
   std::int64_t max_runs = 0;                                // 0: no limit
+  int max_runs_line = 0;                                    // where max_runs was given (messages; 0: unknown)
   engine::TriaxialSpec base;                                // confining pressure from the list above
   std::vector<Factor> factors;                              // in file order
   toml::table extra;                                        // other top-level sections, as read
@@ -59,19 +60,43 @@ Design read_design_file(const std::string& path);
 Design design_from_text(const std::string& text, const std::string& source_name);
 
 // A design point: a value (key units) for each factor it sets; factors it
-// does not name stay at base.
+// does not name stay at base. design_points() names every factor of the
+// design in every point (those a point does not vary at their base value),
+// so a point's values alone say where it lies.
 struct DesignPoint {
   std::map<std::string, double> values;
 };
 
 // The design points, without repetition, in a deterministic order:
 //   oat: the base point, then for each factor its non-base levels (1 + k(n-1) points);
+//     the centre is the base spec's value, and a level equal to it is not
+//     repeated (a factor whose levels all differ from base adds all n);
 //   pairwise: for each pair (listed or all), the full n_a x n_b grid with the
-//     others at base; grids share the base point and any repeated point;
+//     others at base; grids share the base point and any repeated point
+//     (k factors of n levels that include base, all pairs:
+//     1 + k(n-1) + C(k,2)(n-1)^2 points); no base point is added that no
+//     grid holds;
 //   factorial: the full grid of all factors;
 //   lhs: `samples` points of a Latin hypercube over [min, max] of each factor,
-//     from a generator seeded with the design name (reproducible).
+//     from a generator seeded with the design name (reproducible): each
+//     factor's range cut into `samples` equal strata, one sample in each,
+//     uniform within it, the strata in random order (integer keys rounded);
+//   Every kind: identical points are kept once (an lhs over integer keys can
+//   round two samples onto one point). calibrate and diagnose have no fixed
+//   plan: InputError.
 std::vector<DesignPoint> design_points(const Design& design);
+
+// The number of design points and of runs (points x pressures x seeds),
+// without building the runs (a factorial is counted, not enumerated;
+// counts saturate at UINT64_MAX).
+std::uint64_t point_count(const Design& design);
+std::uint64_t run_count(const Design& design);
+
+// Throws InputError "FILE:LINE: study.max_runs: the plan has N runs (...)"
+// when max_runs is set and run_count exceeds it. read_design_file and
+// expand_runs both call it. (calibrate, diagnose: max_runs is their verbs'
+// budget; not checked here.)
+void check_max_runs(const Design& design);
 
 // One run: a design point at one confining pressure and one seed.
 struct RunSpec {
