@@ -10,7 +10,7 @@
 #include "engine/contact/materials.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/io/packing_io.hpp"
-#include "engine/protocol/box_cell.hpp"
+#include "engine/protocol/triaxial_cell.hpp"
 
 using namespace triaxcal::engine;
 
@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
     // The LIGGGHTS input loads along y; triaxcal's axis is z. Rotate by the
     // cyclic permutation (x, y, z) -> (z, x, y), which keeps handedness.
     const auto& w = *packing.walls;
-    BoxBounds b{{w[4], w[0], w[2]}, {w[5], w[1], w[3]}};
+    const double lo[3] = {w[4], w[0], w[2]}, hi[3] = {w[5], w[1], w[3]};
+    const BoxCell cell(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], lo[0], lo[1], lo[2]);
 
     ParticleMaterial mat;  // in.triax: E 1e8, nu 0.25, e 0.5, mu 0.5
     mat.young_modulus = 1.0e8;
@@ -55,15 +56,14 @@ int main(int argc, char** argv) {
     set.skin = 2.0e-4;  // in.triax: neighbor 0.0002 bin
     set.threads = threads;
     set.servo = {0.1, 0.2, 0.02};
-    Simulation sim(std::move(p), particle_pair_coefficients(mat),
-                   make_box_walls(b, mat, wall, wall), set);
-    attach_lateral_servos(sim, 1.0e5);
-    const double h0 = b.hi[2] - b.lo[2];
-    sim.walls()[z_max].velocity = {0.0, 0.0, -1.0 * h0};  // strain rate 1/s
+    Simulation sim(std::move(p), particle_pair_coefficients(mat), cell.make_walls(mat, wall, wall), set);
+    cell.attach_servos(sim, 1.0e5, false, 0.0);  // x_max and y_max
+    const double h0 = hi[2] - lo[2];
+    sim.walls()[kTopPlaten].velocity = {0.0, 0.0, -1.0 * h0};  // strain rate 1/s
 
     auto advance = [&](long n) {
       for (long s = 0; s < n; ++s) {
-        update_lateral_servo_areas(sim);
+        cell.update(sim);
         sim.step();
       }
     };
@@ -73,9 +73,9 @@ int main(int argc, char** argv) {
     advance(steps);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-    const auto stress = box_wall_stresses(sim);
-    const BoxBounds nb = box_bounds(sim);
-    const double ea = (h0 - (nb.hi[2] - nb.lo[2])) / h0;
+    const double stress[3] = {cell.wall_stress(sim, BoxCell::kXMax), cell.wall_stress(sim, BoxCell::kYMax),
+                              cell.wall_stress(sim, kTopPlaten)};
+    const double ea = (h0 - cell.height(sim)) / h0;
     const std::size_t n = sim.particles().size();
     fmt::print("particles={} rolling={} threads={} steps={} wall_s={:.3f}\n", n, rolling, threads,
                steps, secs);

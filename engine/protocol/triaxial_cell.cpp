@@ -159,6 +159,11 @@ double BoxCell::wall_area(const Simulation& sim, std::size_t wall) const {
   return (wall == kXMin || wall == kXMax ? side_y(sim) : side_x(sim)) * height(sim);
 }
 
+double BoxCell::wall_stress(const Simulation& sim, std::size_t wall) const {
+  const double area = wall == kBottomPlaten || wall == kTopPlaten ? side_x(sim) * side_y(sim) : wall_area(sim, wall);
+  return sim.walls().at(wall).normal_force / area;
+}
+
 std::vector<double> BoxCell::lateral_stresses(const Simulation& sim) const {
   std::vector<double> out;
   for (std::size_t w = kXMin; w <= kYMax; ++w) out.push_back(sim.walls()[w].normal_force / wall_area(sim, w));

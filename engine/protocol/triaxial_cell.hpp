@@ -82,8 +82,9 @@ class CylinderCell final : public TriaxialCell {
   int rings_;
 };
 
-// A cuboid [0, w] x [0, w] x [0, H]: walls x_min, y_min fixed, x_max and
-// y_max servo-controlled (the geometry LIGGGHTS' in.triax uses).
+// A cuboid [x0, x0 + lx] x [y0, y0 + ly] x [z0, z0 + H]: walls x_min, y_min
+// fixed, x_max and y_max servo-controlled (the geometry LIGGGHTS' in.triax
+// uses).
 class BoxCell final : public TriaxialCell {
  public:
   BoxCell(double lx, double ly, double height, double x0 = 0.0, double y0 = 0.0, double z0 = 0.0);
@@ -100,6 +101,9 @@ class BoxCell final : public TriaxialCell {
   // Current side lengths along x and y [m].
   [[nodiscard]] static double side_x(const Simulation& sim);
   [[nodiscard]] static double side_y(const Simulation& sim);
+  // Normal stress on one wall [Pa], compressive positive: a platen's force
+  // on side_x * side_y, a lateral wall's on its wall_area.
+  [[nodiscard]] double wall_stress(const Simulation& sim, std::size_t wall) const;
 
   // Wall indices of the lateral walls.
   static constexpr std::size_t kXMin = 2, kXMax = 3, kYMin = 4, kYMax = 5;

@@ -13,7 +13,7 @@
 
 #include "engine/contact/hertz_mindlin.hpp"
 #include "engine/contact/materials.hpp"
-#include "engine/protocol/box_cell.hpp"
+#include "engine/protocol/triaxial_cell.hpp"
 #include "engine/sim/simulation.hpp"
 
 using namespace triaxcal::engine;
@@ -71,7 +71,7 @@ Snapshot run_dense_box(int threads, int steps) {
         p.set_omega(n, {rng.uniform(-50, 50), rng.uniform(-50, 50), rng.uniform(-50, 50)});
       }
   const double side = per_side * spacing;
-  const BoxBounds box{{0.0, 0.0, 0.0}, {side, side, side}};
+  const BoxCell cell(side, side, side);
 
   SimulationSettings s;
   s.time_step = 0.2 * hertz::rayleigh_time_step(0.97e-3, mat.density, mat.young_modulus, mat.poisson_ratio);
@@ -79,11 +79,10 @@ Snapshot run_dense_box(int threads, int steps) {
   s.threads = threads;
   s.local_damping = 0.1;
   s.gravity = {0.0, 0.0, -9.81};
-  Simulation sim(std::move(p), particle_pair_coefficients(mat), make_box_walls(box, mat, platen, lateral), s);
-  attach_lateral_servos(sim, 50.0e3);
-  sim.servos().push_back({z_max, 50.0e3, side * side});
+  Simulation sim(std::move(p), particle_pair_coefficients(mat), cell.make_walls(mat, platen, lateral), s);
+  cell.attach_servos(sim, 50.0e3, true, 50.0e3);  // x_max, y_max and the top platen
   for (int n = 0; n < steps; ++n) {
-    update_lateral_servo_areas(sim);
+    cell.update(sim);
     sim.step();
   }
 

@@ -15,7 +15,7 @@
 
 #include "engine/contact/hertz_mindlin.hpp"
 #include "engine/contact/materials.hpp"
-#include "engine/protocol/box_cell.hpp"
+#include "engine/protocol/triaxial_cell.hpp"
 #include "engine/sim/simulation.hpp"
 
 using namespace triaxcal::engine;
@@ -51,7 +51,7 @@ TEST_CASE("energy is conserved over many elastic frictionless collisions in a cl
   wall.friction = 0.0;
 
   const double side = 12.0e-3, r_min = 0.8e-3, r_max = 1.2e-3;
-  const BoxBounds box{{0.0, 0.0, 0.0}, {side, side, side}};
+  const BoxCell cell(side, side, side);
   SplitMix64 rng{20240611};
   Particles p;
   std::vector<Vec3> centres;
@@ -77,7 +77,7 @@ TEST_CASE("energy is conserved over many elastic frictionless collisions in a cl
   SimulationSettings s;
   s.time_step = 0.1 * hertz::rayleigh_time_step(r_min, mat.density, mat.young_modulus, mat.poisson_ratio);
   s.skin = 0.2 * r_min;
-  Simulation sim(std::move(p), particle_pair_coefficients(mat), make_box_walls(box, mat, wall, wall), s);
+  Simulation sim(std::move(p), particle_pair_coefficients(mat), cell.make_walls(mat, wall, wall), s);
 
   const double e0 = sim.energy().total();
   REQUIRE(e0 > 0.0);

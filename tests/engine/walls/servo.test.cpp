@@ -1,7 +1,7 @@
 // Servo-controlled walls (engine/walls/servo.hpp) through the whole
 // engine: a loose box of spheres, servos on the three moving faces
-// (x_max, y_max, z_max), compressed to an isotropic target stress, which
-// the walls must then hold.
+// (x_max, y_max and the top platen), compressed to an isotropic target
+// stress, which the walls must then hold.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -11,7 +11,7 @@
 
 #include "engine/contact/hertz_mindlin.hpp"
 #include "engine/contact/materials.hpp"
-#include "engine/protocol/box_cell.hpp"
+#include "engine/protocol/triaxial_cell.hpp"
 #include "engine/sim/simulation.hpp"
 
 using namespace triaxcal::engine;
@@ -30,24 +30,16 @@ struct SplitMix64 {
   double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53; }
 };
 
-// Loaded areas of the three servo walls from the current box.
-void update_servo_areas(Simulation& sim) {
-  const BoxBounds b = box_bounds(sim);
-  const double lx = b.hi[0] - b.lo[0], ly = b.hi[1] - b.lo[1], lz = b.hi[2] - b.lo[2];
-  for (auto& s : sim.servos()) {
-    if (s.wall == x_max) s.area = ly * lz;
-    if (s.wall == y_max) s.area = lx * lz;
-    if (s.wall == z_max) s.area = lx * ly;
-  }
+// Stresses on the servo-controlled faces x_max, y_max and the top platen [Pa].
+std::array<double, 3> servo_wall_stresses(const BoxCell& cell, const Simulation& sim) {
+  return {cell.wall_stress(sim, BoxCell::kXMax), cell.wall_stress(sim, BoxCell::kYMax),
+          cell.wall_stress(sim, kTopPlaten)};
 }
 
-// Stresses on the fixed faces x_min, y_min, z_min [Pa].
-std::array<double, 3> fixed_wall_stresses(const Simulation& sim) {
-  const BoxBounds b = box_bounds(sim);
-  const double lx = b.hi[0] - b.lo[0], ly = b.hi[1] - b.lo[1], lz = b.hi[2] - b.lo[2];
-  const auto& w = sim.walls();
-  return {w[x_min].normal_force / (ly * lz), w[y_min].normal_force / (lx * lz),
-          w[z_min].normal_force / (lx * ly)};
+// Stresses on the fixed faces x_min, y_min and the bottom platen [Pa].
+std::array<double, 3> fixed_wall_stresses(const BoxCell& cell, const Simulation& sim) {
+  return {cell.wall_stress(sim, BoxCell::kXMin), cell.wall_stress(sim, BoxCell::kYMin),
+          cell.wall_stress(sim, kBottomPlaten)};
 }
 
 }  // namespace
@@ -82,17 +74,17 @@ TEST_CASE("servo walls bring a box of spheres to an isotropic stress and hold it
         p.add(c, r, mat.density);
       }
   const double side = per_side * spacing;
-  const BoxBounds box{{0.0, 0.0, 0.0}, {side, side, side}};
+  const BoxCell cell(side, side, side);
 
   SimulationSettings s;
   s.time_step = 0.2 * hertz::rayleigh_time_step(r_min, mat.density, mat.young_modulus, mat.poisson_ratio);
   s.skin = 0.2 * r_min;
   s.local_damping = 0.3;  // quasi-static compression
-  Simulation sim(std::move(p), particle_pair_coefficients(mat), make_box_walls(box, mat, wall, wall), s);
-  for (const std::size_t w : {x_max, y_max, z_max}) sim.servos().push_back({w, target, 0.0});
+  Simulation sim(std::move(p), particle_pair_coefficients(mat), cell.make_walls(mat, wall, wall), s);
+  cell.attach_servos(sim, target, true, target);  // x_max, y_max and the top platen
 
   auto step = [&] {
-    update_servo_areas(sim);
+    cell.update(sim);
     sim.step();
   };
 
@@ -101,7 +93,7 @@ TEST_CASE("servo walls bring a box of spheres to an isotropic stress and hold it
   int settled = 0;
   while (settled < 500 && sim.steps_done() < 60'000) {
     step();
-    const auto st = box_wall_stresses(sim);
+    const auto st = servo_wall_stresses(cell, sim);
     const bool near = std::all_of(st.begin(), st.end(), [&](double v) { return std::abs(v / target - 1.0) < 0.01; });
     settled = near ? settled + 1 : 0;
   }
@@ -116,16 +108,15 @@ TEST_CASE("servo walls bring a box of spheres to an isotropic stress and hold it
   const int window = 5000;
   for (int n = 0; n < window; ++n) {
     step();
-    const auto st = box_wall_stresses(sim);
-    const auto sf = fixed_wall_stresses(sim);
+    const auto st = servo_wall_stresses(cell, sim);
+    const auto sf = fixed_wall_stresses(cell, sim);
     for (int d = 0; d < 3; ++d) {
       sum[d] += st[d];
       sum_fixed[d] += sf[d];
       worst[d] = std::max(worst[d], std::abs(st[d] / target - 1.0));
     }
   }
-  const BoxBounds b = box_bounds(sim);
-  const double volume = (b.hi[0] - b.lo[0]) * (b.hi[1] - b.lo[1]) * (b.hi[2] - b.lo[2]);
+  const double volume = cell.volume(sim);
   double solids = 0.0;
   const Particles& q = sim.particles();
   for (std::size_t i = 0; i < q.size(); ++i) solids += 4.0 / 3.0 * 3.14159265358979 * std::pow(q.radius[i], 3);
