@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   triaxcal::cli::add_params_verb(app);
   triaxcal::cli::add_responses_verb(app);
   triaxcal::cli::add_simulate_verb(app);
+  triaxcal::cli::add_run_verb(app);
+  triaxcal::cli::add_query_verb(app);
 
   try {
     app.parse(argc, argv);

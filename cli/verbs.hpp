@@ -8,5 +8,7 @@ namespace triaxcal::cli {
 void add_params_verb(CLI::App& app);
 void add_responses_verb(CLI::App& app);
 void add_simulate_verb(CLI::App& app);
+void add_query_verb(CLI::App& app);
+void add_run_verb(CLI::App& app);
 
 }  // namespace triaxcal::cli

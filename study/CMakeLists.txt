@@ -2,4 +2,4 @@
 # runner and the analyses. Depends on the engine, never the other way round.
 file(GLOB_RECURSE STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(triaxcal_study STATIC ${STUDY_SOURCES})
-target_link_libraries(triaxcal_study PUBLIC triaxcal_engine PkgConfig::TOMLPP fmt::fmt)
+target_link_libraries(triaxcal_study PUBLIC triaxcal_engine triaxcal_results_db PkgConfig::TOMLPP fmt::fmt Eigen3::Eigen nlohmann_json::nlohmann_json)

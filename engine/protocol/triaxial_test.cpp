@@ -70,6 +70,7 @@ class TestRun {
   TriaxialResult result_;
   std::vector<std::size_t> id_to_index_;  // storage index of each particle id
   double size_ratio_ = 1.0;               // particle radius now / final radius
+  bool grown_here_ = false;               // the packing was grown (now or in the cache)
   int last_report_ = -1;
 };
 
@@ -116,7 +117,10 @@ void TestRun::consolidate(const char* phase) {
   std::vector<double> sum(walls, 0.0);
   int good_windows = 0;
   last_report_ = -1;
-  const std::uint64_t budget = static_cast<std::uint64_t>(spec_.max_preparation_steps);
+  // The budget covers growth and consolidation together.
+  const std::uint64_t growth = grown_here_ ? static_cast<std::uint64_t>(spec_.growth_steps) : 0;
+  const std::uint64_t budget =
+      static_cast<std::uint64_t>(spec_.max_preparation_steps) - std::min<std::uint64_t>(growth, spec_.max_preparation_steps);
   long in_window = 0;
   while (true) {
     if (sim_->steps_done() >= budget) {
@@ -126,7 +130,7 @@ void TestRun::consolidate(const char* phase) {
       throw SimulationError(fmt::format(
           "{} did not hold sigma3 = {:.1f} kPa within {:.1f} % after {} steps (run.max_preparation_steps);"
           " last stresses:{}",
-          phase, s3 / 1e3, 100 * spec_.consolidation_tolerance, budget, detail));
+          phase, s3 / 1e3, 100 * spec_.consolidation_tolerance, spec_.max_preparation_steps, detail));
     }
     step();
     // Stresses on every wall: platens on the cross-section, lateral on their area.
@@ -312,6 +316,7 @@ TriaxialResult TestRun::run() {
   validate(spec_.material);
   if (options_.vtk_every > 0) std::filesystem::create_directories(options_.vtk_dir);
   const bool generated = options_.initial_packing == nullptr;
+  grown_here_ = generated || options_.from_cache;
   if (!generated && spec_.shape == SpecimenShape::box && !options_.initial_packing->walls)
     throw InputError("the packing has no `# walls xmin xmax ymin ymax zmin zmax` header");
   Packing grown;
