@@ -10,6 +10,7 @@
 #include "cli/progress.hpp"
 #include "cli/verbs.hpp"
 #include "study/design.hpp"
+#include "study/mpi_executor.hpp"
 #include "study/runner.hpp"
 
 namespace triaxcal::cli {
@@ -52,8 +53,43 @@ void print_plan(const study::Design& d, const study::StudyPlan& p, int jobs) {
     fmt::print("  estimated wall time: unknown until runs are stored (no measured throughput yet)\n");
 }
 
+// Under mpirun: rank 0 runs the study on the other ranks; workers serve.
+void run_under_mpi(const RunArgs& a, const study::Design& design) {
+  study::MpiSession mpi;
+  if (mpi.rank() != 0) {
+    install_interrupt_handler();
+    study::run_mpi_worker(mpi);
+    return;
+  }
+  auto db = results_db::ResultsDb::open(a.db);
+  install_interrupt_handler();
+  study::RunnerOptions options;
+  options.retry_failed = a.retry_failed;
+  options.host = hostname();
+  options.cancelled = [] { return interrupted(); };
+  ProgressLine bar;
+  options.progress = [&](const study::RunnerProgress& p) {
+    const int todo = p.total - p.stored;
+    bar.update(design.name, todo > 0 ? static_cast<double>(p.done + p.failed) / todo : 1.0,
+               fmt::format("{} done, {} failed, {} running on {} ranks", p.done + p.stored, p.failed, p.in_flight,
+                           mpi.size() - 1));
+  };
+  study::RunnerReport r;
+  {
+    study::MpiExecutor executor(mpi);
+    r = study::run_study(design, db, options, executor);
+  }
+  bar.finish();
+  fmt::print("study {} on {} MPI workers: {} runs, {} were stored, {} done now, {} failed, {} interrupted\n",
+             design.name, mpi.size() - 1, r.total, r.already_done, r.done, r.failed, r.interrupted);
+}
+
 void run(const RunArgs& a) {
   const study::Design design = study::read_design_file(a.design);
+  if (!a.dry_run && study::launched_by_mpirun()) {
+    run_under_mpi(a, design);
+    return;
+  }
   const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   auto db = results_db::ResultsDb::open(a.db, a.dry_run);
   if (a.dry_run) {

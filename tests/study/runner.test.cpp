@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <csignal>
 #include <filesystem>
 #include <sys/wait.h>
@@ -155,4 +157,40 @@ TEST_CASE("SIGINT and SIGKILL lose at most the runs in flight; a rerun completes
     CHECK(n.rows[0][0].value_or("") == "12");
     fs::remove_all(dir);
   }
+}
+
+TEST_CASE("mpirun: rank 0 writes, the other ranks run; the database matches a threaded run's", "[study][runner][mpi]") {
+  const auto dir = fresh_dir("mpi");
+  const fs::path mpi_db = dir / "mpi.db", thread_db = dir / "threads.db";
+  // Open MPI refuses root unless told; CI runs as root.
+  setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+  setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  const std::string cmd = "mpirun --oversubscribe -n 3 " + kTriaxcal + " run " + kTinyDesign + " --db " +
+                          mpi_db.string() + " > " + (dir / "mpi.log").string() + " 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  {
+    const study::Design design = study::read_design_file(kTinyDesign);
+    auto db = results_db::ResultsDb::open(thread_db.string());
+    study::RunnerOptions o;
+    o.jobs = 2;
+    study::run_study(design, db, o);
+  }
+  const auto a = results_db::ResultsDb::open(mpi_db.string(), true);
+  const auto b = results_db::ResultsDb::open(thread_db.string(), true);
+  const auto runs_a = a.study_runs("tiny-oat");
+  REQUIRE(runs_a.size() == 12);
+  for (const auto& run : runs_a) {
+    INFO(run.key);
+    CHECK(run.status == results_db::RunStatus::done);
+    const auto ra = a.responses(run.key), rb = b.responses(run.key);
+    REQUIRE(ra.size() == rb.size());
+    for (const auto& [name, value] : ra) {
+      INFO(name);
+      if (std::isnan(value))
+        CHECK(std::isnan(rb.at(name)));
+      else
+        CHECK(rb.at(name) == value);  // bitwise: the same pure function of the same inputs
+    }
+  }
+  fs::remove_all(dir);
 }
