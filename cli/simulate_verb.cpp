@@ -75,6 +75,9 @@ nlohmann::json responses_json(const TriaxialResult& r) {
   j["shear_steps"] = r.shear_steps;
   j["wall_seconds"] = r.wall_seconds;
   j["shear_particle_steps_per_s"] = r.shear_particle_steps_per_s;
+  nlohmann::json stages = nlohmann::json::object();
+  for (const auto& [name, secs] : r.stage_seconds) stages[name] = secs;
+  j["stage_seconds"] = stages;
   j["time_step_s"] = r.time_step;
   j["d50_mm"] = r.d50 * 1e3;
   j["specimen_to_d50"] = r.specimen_to_d50;

@@ -61,10 +61,14 @@ std::vector<Wall> CylinderCell::make_walls(const ParticleMaterial& particles, co
   std::vector<Wall> walls;
   walls.push_back(plane_wall("bottom_platen", {0, 0, 0}, {0, 0, 1}, cp));
   walls.push_back(plane_wall("top_platen", {0, 0, height_}, {0, 0, -1}, cp));
+  const double h = height_ / rings_;
   for (int k = 0; k < rings_; ++k) {
     Wall w;
     w.name = "ring_" + std::to_string(k + 1);
-    w.geometry = CylinderGeometry{0.0, 0.0, radius_, 0.0, 0.0};
+    // The bands update() keeps current, from the start: the first
+    // neighbour list is built with them.
+    w.geometry = CylinderGeometry{0.0, 0.0, radius_, k == 0 ? -INFINITY : k * h,
+                                  k == rings_ - 1 ? INFINITY : (k + 1) * h};
     w.coefficients = cl;
     walls.push_back(std::move(w));
   }

@@ -71,6 +71,7 @@ class TestRun {
   std::vector<std::size_t> id_to_index_;  // storage index of each particle id
   double size_ratio_ = 1.0;               // particle radius now / final radius
   bool grown_here_ = false;               // the packing was grown (now or in the cache)
+  StageTimers growth_timers_;             // stage times of the growth simulation
   int last_report_ = -1;
 };
 
@@ -299,6 +300,7 @@ Packing TestRun::prepare() {
   size_ratio_ = specimen.initial_size_ratio;
   build(std::move(specimen.particles), nullptr);
   grow();
+  growth_timers_ = sim_->timers();
   size_ratio_ = 1.0;
   Packing out;
   const Particles& p = sim_->particles();
@@ -380,6 +382,9 @@ TriaxialResult TestRun::run() {
     c.radial_strain.push_back(middle ? r.middle_radial_strain : r.radial_strain);
   }
   result_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (int k = 0; k < static_cast<int>(Stage::count); ++k)
+    result_.stage_seconds.emplace_back(std::string(kStageNames[static_cast<std::size_t>(k)]),
+                                       sim_->timers().seconds(static_cast<Stage>(k)) + growth_timers_.seconds(static_cast<Stage>(k)));
   return result_;
 }
 

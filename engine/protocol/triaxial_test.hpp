@@ -87,6 +87,9 @@ struct TriaxialResult {
   // a barrelled specimen has wider middle rings.
   std::vector<double> final_ring_radii;
   double wall_seconds = 0.0;
+  // Wall-clock seconds per stage of the time step over the whole run
+  // (preparation and shear), by StageTimers name.
+  std::vector<std::pair<std::string, double>> stage_seconds;
   std::vector<std::string> warnings;
 };
 

@@ -11,9 +11,17 @@ void WallContactList::build(const Particles& p, std::vector<Wall>& walls, double
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t w = 0; w < nw; ++w) {
-      // Extents (a ring's z band) are ignored here on purpose: a particle
-      // near a ring's edge may cross into it before the next rebuild.
-      const auto sp = surface_point(walls[w].geometry, p.position(i));
+      const Vec3 c = p.position(i);
+      // A ring acts on centres inside its z band. Before the next rebuild a
+      // centre moves less than skin/2, and a band edge too (edges follow the
+      // platens, whose travel also triggers rebuilds): a skin of margin on
+      // each side keeps every particle that can enter the band.
+      if (const auto* cyl = std::get_if<CylinderGeometry>(&walls[w].geometry))
+        if (c.z < cyl->z_min - skin || c.z >= cyl->z_max + skin) {
+          near[i * nw + w] = 0;
+          continue;
+        }
+      const auto sp = surface_point(walls[w].geometry, c);
       near[i * nw + w] = sp.distance - p.radius[i] < skin;
     }
 
