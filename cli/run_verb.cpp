@@ -1,6 +1,7 @@
 // `triaxcal run DESIGN.toml [--db FILE] [--jobs N] [--dry-run]`: run a
 // study, storing every run in the results database; a rerun runs only
 // what is missing.
+#include <filesystem>
 #include <fmt/core.h>
 #include <thread>
 #include <unistd.h>
@@ -91,11 +92,14 @@ void run(const RunArgs& a) {
     return;
   }
   const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  auto db = results_db::ResultsDb::open(a.db, a.dry_run);
   if (a.dry_run) {
+    // A plan needs no database: without one, nothing is stored yet.
+    auto db = std::filesystem::exists(a.db) ? results_db::ResultsDb::open(a.db, true)
+                                            : results_db::ResultsDb::open(":memory:");
     print_plan(design, study::plan_study(design, db, a.retry_failed), jobs);
     return;
   }
+  auto db = results_db::ResultsDb::open(a.db);
   install_interrupt_handler();
   ProgressLine bar;
   study::RunnerOptions options;
