@@ -12,6 +12,12 @@ namespace triaxcal::engine {
 
 enum class RollingModel { none, epsd2, cdt };
 
+// How the epsd2 rolling stiffness kr is computed (material.rolling_stiffness):
+// ai2011 is DESIGN.md section 3, kr = 2.25 kn mu_r² R*² (Ai et al. 2011);
+// liggghts is kr = kt R*², what LIGGGHTS 3.8 actually computes, for
+// like-for-like comparisons with it (bench/peers).
+enum class RollingStiffness { ai2011, liggghts };
+
 // The parameters of one pair of materials, combined once (section 3).
 struct ContactCoefficients {
   double e_star = 0.0;            // effective Young's modulus E* [Pa]
@@ -20,6 +26,10 @@ struct ContactCoefficients {
   double friction = 0.0;          // Coulomb coefficient mu
   double rolling_friction = 0.0;  // mu_r
   RollingModel rolling = RollingModel::none;
+  // epsd2 stiffness weights (rolling::weighted_epsd2_stiffness): (1, 0) for
+  // RollingStiffness::ai2011, (0, 1) for RollingStiffness::liggghts.
+  double rolling_ai_weight = 1.0;
+  double rolling_liggghts_weight = 0.0;
 };
 
 // Per-contact state kept across steps and neighbour-list rebuilds.
@@ -98,7 +108,8 @@ inline Vec3 rotate_into_plane(const Vec3& v, const Vec3& n) {
     const Vec3 wr = rolling::rolling_rate(in.omega_i, in.omega_j, n);
     const double limit = rolling::limit_moment(c.rolling_friction, in.r_eff, fn);
     if (c.rolling == RollingModel::epsd2) {
-      const double kr = rolling::epsd2_stiffness(kn, c.rolling_friction, in.r_eff);
+      const double kr = rolling::weighted_epsd2_stiffness(kn, kt, c.rolling_friction, in.r_eff,
+                                                          c.rolling_ai_weight, c.rolling_liggghts_weight);
       history.rolling_moment = rotate_into_plane(history.rolling_moment, n);
       roll = rolling::epsd2_moment(history.rolling_moment, wr, kr, dt, limit);
     } else {

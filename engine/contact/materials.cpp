@@ -15,6 +15,7 @@ ParticleMaterial ParticleMaterial::from_table_defaults() {
   m.sliding_friction = default_of("material.sliding_friction");
   m.rolling_friction = default_of("material.rolling_friction");
   m.rolling_model = rolling_model_from_name(parameter("material.rolling_model").default_choice());
+  m.rolling_stiffness = rolling_stiffness_from_name(parameter("material.rolling_stiffness").default_choice());
   m.restitution = default_of("material.restitution");
   m.density = default_of("material.density_kg_m3");
   return m;
@@ -59,6 +60,27 @@ std::string_view rolling_model_name(RollingModel m) {
   return "none";
 }
 
+RollingStiffness rolling_stiffness_from_name(std::string_view name) {
+  if (name == "ai2011") return RollingStiffness::ai2011;
+  if (name == "liggghts") return RollingStiffness::liggghts;
+  throw InputError("unknown rolling stiffness '" + std::string(name) + "' (ai2011 or liggghts)");
+}
+
+std::string_view rolling_stiffness_name(RollingStiffness s) {
+  switch (s) {
+    case RollingStiffness::ai2011: return "ai2011";
+    case RollingStiffness::liggghts: return "liggghts";
+  }
+  return "ai2011";
+}
+
+namespace {
+void set_rolling_stiffness(ContactCoefficients& c, RollingStiffness s) {
+  c.rolling_ai_weight = s == RollingStiffness::ai2011 ? 1.0 : 0.0;
+  c.rolling_liggghts_weight = s == RollingStiffness::liggghts ? 1.0 : 0.0;
+}
+}  // namespace
+
 ContactCoefficients particle_pair_coefficients(const ParticleMaterial& m) {
   validate(m);
   ContactCoefficients c;
@@ -68,6 +90,7 @@ ContactCoefficients particle_pair_coefficients(const ParticleMaterial& m) {
   c.friction = m.sliding_friction;
   c.rolling_friction = m.rolling_friction;
   c.rolling = m.rolling_friction > 0.0 ? m.rolling_model : RollingModel::none;
+  set_rolling_stiffness(c, m.rolling_stiffness);
   return c;
 }
 
@@ -81,6 +104,7 @@ ContactCoefficients particle_wall_coefficients(const ParticleMaterial& m, const 
   c.friction = w.friction;
   c.rolling_friction = w.rolling_friction;
   c.rolling = w.rolling_friction > 0.0 ? m.rolling_model : RollingModel::none;
+  set_rolling_stiffness(c, m.rolling_stiffness);
   return c;
 }
 

@@ -13,6 +13,7 @@ struct ParticleMaterial {
   double sliding_friction = 0.5;
   double rolling_friction = 0.0;
   RollingModel rolling_model = RollingModel::none;
+  RollingStiffness rolling_stiffness = RollingStiffness::ai2011;  // epsd2 only
   double restitution = 0.5;
   double density = 2650.0;        // [kg/m³]
 
@@ -33,6 +34,8 @@ void validate(const WallMaterial& m);
 
 RollingModel rolling_model_from_name(std::string_view name);
 std::string_view rolling_model_name(RollingModel m);
+RollingStiffness rolling_stiffness_from_name(std::string_view name);
+std::string_view rolling_stiffness_name(RollingStiffness s);
 
 ContactCoefficients particle_pair_coefficients(const ParticleMaterial& m);
 ContactCoefficients particle_wall_coefficients(const ParticleMaterial& m, const WallMaterial& w);

@@ -44,6 +44,7 @@ void pair_kernel(const ContactCoefficients& c, const PairKernelParticles& p,
                  PairForceArrays out, std::size_t k_begin, std::size_t k_end, double dt) {
   const double e_star = c.e_star, g_star = c.g_star, beta = c.beta;
   const double mu = c.friction, mu_r = c.rolling_friction;
+  const double w_ai = c.rolling_ai_weight, w_liggghts = c.rolling_liggghts_weight;
 #pragma omp simd
   for (std::size_t k = k_begin; k < k_end; ++k) {
     const std::uint32_t i = first[k], j = second[k];
@@ -111,7 +112,7 @@ void pair_kernel(const ContactCoefficients& c, const PairKernelParticles& p,
       const double wrx = wrx0 - wn * nx, wry = wry0 - wn * ny, wrz = wrz0 - wn * nz;
       const double limit = rolling::limit_moment(mu_r, r_eff, fn);
       if constexpr (Rolling == RollingModel::epsd2) {
-        const double kr = rolling::epsd2_stiffness(kn, mu_r, r_eff);
+        const double kr = rolling::weighted_epsd2_stiffness(kn, kt, mu_r, r_eff, w_ai, w_liggghts);
         double ax = h.mx[k], ay = h.my[k], az = h.mz[k];
         const double before = ax * ax + ay * ay + az * az;
         const double an = ax * nx + ay * ny + az * nz;

@@ -10,6 +10,22 @@ constexpr double epsd2_stiffness(double kn, double mu_r, double r_eff) {
   return 2.25 * kn * mu_r * mu_r * r_eff * r_eff;
 }
 
+// The epsd2 rolling stiffness LIGGGHTS 3.8 computes, kr = kt R*² with kt the
+// Mindlin tangential stiffness (rolling_model_epsd2.h: `kr = kt*reff*reff`;
+// its epsd2 page defines k_r from k_t too: the 2.25 kn mu_r² R*² of Ai et
+// al. is its `epsd` model, which DESIGN.md's epsd2 takes without the
+// dashpot). Independent of mu_r; 57 times epsd2_stiffness at nu = 0.25 and
+// mu_r = 0.1 (bench/peers/epsd2_probe.liggghts measures it).
+constexpr double liggghts_epsd2_stiffness(double kt, double r_eff) { return kt * r_eff * r_eff; }
+
+// The stiffness chosen by two weights, without a branch (the pair kernel is
+// vectorised): (1, 0) gives epsd2_stiffness exactly, (0, 1) gives
+// liggghts_epsd2_stiffness exactly (x * 1 + 0 * y == x for finite y).
+constexpr double weighted_epsd2_stiffness(double kn, double kt, double mu_r, double r_eff, double w_ai,
+                                          double w_liggghts) {
+  return w_ai * epsd2_stiffness(kn, mu_r, r_eff) + w_liggghts * liggghts_epsd2_stiffness(kt, r_eff);
+}
+
 // Limit moment of both rolling models: mu_r R* |Fn|.
 inline double limit_moment(double mu_r, double r_eff, double normal_force) {
   return mu_r * r_eff * std::abs(normal_force);

@@ -13,6 +13,7 @@ namespace {
 using K = ParameterKind;
 
 constexpr std::array<std::string_view, 3> kRollingModels = {"none", "epsd2", "cdt"};
+constexpr std::array<std::string_view, 2> kRollingStiffness = {"ai2011", "liggghts"};
 constexpr std::array<std::string_view, 2> kShapes = {"cylinder", "box"};
 constexpr std::array<std::string_view, 2> kMeasurements = {"middle_layers", "global"};
 
@@ -30,6 +31,10 @@ constexpr std::array kTable = {
   ParameterInfo{"material.rolling_model", K::choice, "", 0.0, 0.0, 2.0,
     "rolling resistance law: none, epsd2 (elastic-plastic spring) or cdt (constant torque)",
     kRollingModels},
+  ParameterInfo{"material.rolling_stiffness", K::choice, "", 0.0, 0.0, 1.0,
+    "epsd2 rolling stiffness: ai2011 (kr = 2.25 kn mu_r^2 R*^2, Ai et al. 2011) or liggghts "
+    "(kr = kt R*^2, what LIGGGHTS 3.8 computes; for comparisons with it)",
+    kRollingStiffness},
   ParameterInfo{"material.restitution", K::real, "", 0.5, 0.01, 1.0,
     "normal coefficient of restitution e; sets the viscous damping of a contact"},
   ParameterInfo{"material.density_kg_m3", K::real, "kg/m^3", 2650.0, 100.0, 20000.0,

@@ -128,6 +128,11 @@ constexpr std::array kChoiceFields = {
     ChoiceField{"material.rolling_model",
                 [](const S& s) { return rolling_model_name(s.material.rolling_model); },
                 [](S& s, std::string_view v) { s.material.rolling_model = rolling_model_from_name(v); }},
+    ChoiceField{"material.rolling_stiffness",
+                [](const S& s) { return rolling_stiffness_name(s.material.rolling_stiffness); },
+                [](S& s, std::string_view v) {
+                  s.material.rolling_stiffness = rolling_stiffness_from_name(v);
+                }},
     ChoiceField{"specimen.shape",
                 [](const S& s) -> std::string_view {
                   return s.shape == SpecimenShape::box ? "box" : "cylinder";

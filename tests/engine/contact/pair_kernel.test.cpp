@@ -20,7 +20,7 @@ struct Cloud {
   }
 };
 
-void check_kernel_matches_reference(RollingModel model) {
+void check_kernel_matches_reference(RollingModel model, RollingStiffness stiffness = RollingStiffness::ai2011) {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const std::size_t pairs = 200;
@@ -48,6 +48,7 @@ void check_kernel_matches_reference(RollingModel model) {
   m.sliding_friction = 0.3;
   m.rolling_friction = 0.2;
   m.rolling_model = model;
+  m.rolling_stiffness = stiffness;
   m.restitution = 0.4;
   const ContactCoefficients coeff = particle_pair_coefficients(m);
 
@@ -98,5 +99,8 @@ void check_kernel_matches_reference(RollingModel model) {
 TEST_CASE("pair kernel equals the scalar contact law bitwise", "[contact]") {
   SECTION("no rolling resistance") { check_kernel_matches_reference(RollingModel::none); }
   SECTION("epsd2") { check_kernel_matches_reference(RollingModel::epsd2); }
+  SECTION("epsd2, LIGGGHTS stiffness") {
+    check_kernel_matches_reference(RollingModel::epsd2, RollingStiffness::liggghts);
+  }
   SECTION("cdt") { check_kernel_matches_reference(RollingModel::cdt); }
 }

@@ -69,7 +69,7 @@ TEST_CASE("every choice key round-trips each declared choice", "[spec]") {
       CHECK(get_choice(spec, p.key) == choice);
     }
   }
-  CHECK(choice_keys == 3);
+  CHECK(choice_keys == 4);
 }
 
 TEST_CASE("from_table_defaults reads back as the table's defaults", "[spec]") {
@@ -103,6 +103,8 @@ TEST_CASE("set_parameter converts key units to SI", "[spec]") {
   CHECK(spec.seed == 2147483647u);
   set_choice(spec, "material.rolling_model", "cdt");
   CHECK(spec.material.rolling_model == RollingModel::cdt);
+  set_choice(spec, "material.rolling_stiffness", "liggghts");
+  CHECK(spec.material.rolling_stiffness == RollingStiffness::liggghts);
   set_choice(spec, "specimen.shape", "box");
   CHECK(spec.shape == SpecimenShape::box);
   set_choice(spec, "test.measurement", "global");
