@@ -41,6 +41,7 @@ pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 add_subdirectory(engine)
 add_subdirectory(study)
 add_subdirectory(results_db)
+add_subdirectory(reports)
 add_subdirectory(cli)
 
 option(TRIAXCAL_BUILD_TESTS "Build the Catch2 test suite" ON)

@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   triaxcal::cli::add_simulate_verb(app);
   triaxcal::cli::add_run_verb(app);
   triaxcal::cli::add_query_verb(app);
+  triaxcal::cli::add_analyze_verb(app);
+  triaxcal::cli::add_report_verb(app);
 
   try {
     app.parse(argc, argv);

@@ -10,5 +10,7 @@ void add_responses_verb(CLI::App& app);
 void add_simulate_verb(CLI::App& app);
 void add_query_verb(CLI::App& app);
 void add_run_verb(CLI::App& app);
+void add_analyze_verb(CLI::App& app);
+void add_report_verb(CLI::App& app);
 
 }  // namespace triaxcal::cli

@@ -6,7 +6,7 @@ include(Catch)
 
 file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.test.cpp)
 add_executable(triaxcal_tests main.cpp ${TEST_SOURCES})
-target_link_libraries(triaxcal_tests PRIVATE triaxcal_engine triaxcal_study triaxcal_results_db Catch2::Catch2)
+target_link_libraries(triaxcal_tests PRIVATE triaxcal_engine triaxcal_study triaxcal_results_db triaxcal_reports Catch2::Catch2)
 target_compile_definitions(triaxcal_tests PRIVATE
   TRIAXCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TRIAXCAL_BINARY_DIR="${PROJECT_BINARY_DIR}")

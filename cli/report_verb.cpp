@@ -1,0 +1,45 @@
+// `triaxcal report STUDY --out DIR [--db FILE]` (issue 5): the study's report
+// (index.md, tables as CSV and LaTeX, gnuplot figures) regenerated from the
+// database alone; prints the path of index.md. See reports/report.hpp.
+#include <filesystem>
+#include <fmt/core.h>
+#include <memory>
+#include <string>
+
+#include "cli/verbs.hpp"
+#include "reports/report.hpp"
+#include "results_db/results_db.hpp"
+
+namespace triaxcal::cli {
+namespace {
+
+struct ReportVerbOptions {
+  std::string study;
+  std::string db = "results.db";
+  std::string out;
+  std::string gnuplot = "gnuplot";
+};
+
+void run_report(const ReportVerbOptions& o) {
+  if (!std::filesystem::exists(o.db)) throw std::runtime_error(o.db + ": no such database");
+  const auto db = results_db::ResultsDb::open(o.db, true);
+  reports::ReportOptions ro;
+  ro.gnuplot = o.gnuplot;
+  const auto r = reports::write_report(db, o.study, o.out, ro);
+  for (const auto& n : r.notes) fmt::print(stderr, "triaxcal: warning: {}\n", n);
+  fmt::print("{} figures, {} tables\n{}\n", r.figures.size() / 2, r.tables.size() / 2, r.index_path);
+}
+
+}  // namespace
+
+void add_report_verb(CLI::App& app) {
+  auto o = std::make_shared<ReportVerbOptions>();
+  auto* cmd = app.add_subcommand("report", "Write a study's report (Markdown, CSV, LaTeX, SVG and PNG figures)");
+  cmd->add_option("study", o->study, "Study name")->required();
+  cmd->add_option("--out", o->out, "Output folder (created)")->required();
+  cmd->add_option("--db", o->db, "Results database")->capture_default_str();
+  cmd->add_option("--gnuplot", o->gnuplot, "gnuplot program")->capture_default_str();
+  cmd->callback([o] { run_report(*o); });
+}
+
+}  // namespace triaxcal::cli
