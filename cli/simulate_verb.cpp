@@ -40,25 +40,7 @@ engine::Recording to_recording(const TriaxialSpec& spec, const TriaxialResult& r
   rec.header["drainage"] = "drained";
   rec.header["particles"] = fmt::format("{}", r.particles);
   rec.header["porosity_at_shear"] = fmt::format("{:.5f}", r.porosity_consolidated);
-  const auto column = [&](const char* name, double engine::ShearRow::*field) {
-    std::vector<double> v;
-    for (const auto& row : r.rows) v.push_back(row.*field);
-    engine::add_column(rec, name, v);
-  };
-  column("global_axial_strain", &engine::ShearRow::axial_strain);
-  column("global_volumetric_strain", &engine::ShearRow::volumetric_strain);
-  column("global_radial_strain", &engine::ShearRow::radial_strain);
-  column("middle_axial_strain", &engine::ShearRow::middle_axial_strain);
-  column("middle_volumetric_strain", &engine::ShearRow::middle_volumetric_strain);
-  column("middle_radial_strain", &engine::ShearRow::middle_radial_strain);
-  column("sigma1_kPa", &engine::ShearRow::sigma1_kPa);
-  column("sigma3_kPa", &engine::ShearRow::sigma3_kPa);
-  column("middle_love_weber_q_kPa", &engine::ShearRow::middle_deviator_kPa);
-  column("middle_love_weber_p_kPa", &engine::ShearRow::middle_mean_stress_kPa);
-  column("porosity", &engine::ShearRow::porosity);
-  column("coordination", &engine::ShearRow::coordination);
-  column("inertial_number", &engine::ShearRow::inertial_number);
-  column("time_s", &engine::ShearRow::time_s);
+  for (const auto& c : engine::kShearColumns) engine::add_column(rec, c.name, engine::shear_column(r.rows, c.field));
   return rec;
 }
 

@@ -19,25 +19,7 @@ results_db::RunOutcome to_outcome(const engine::TriaxialResult& r) {
   add("deviator_stress_kPa", r.curve.deviator_stress_kPa);
   add("volumetric_strain", r.curve.volumetric_strain);
   add("radial_strain", r.curve.radial_strain);
-  const auto column = [&](const char* name, double engine::ShearRow::*field) {
-    std::vector<double> v;
-    v.reserve(r.rows.size());
-    for (const auto& row : r.rows) v.push_back(row.*field);
-    add(name, std::move(v));
-  };
-  column("global_axial_strain", &engine::ShearRow::axial_strain);
-  column("global_volumetric_strain", &engine::ShearRow::volumetric_strain);
-  column("global_radial_strain", &engine::ShearRow::radial_strain);
-  column("middle_axial_strain", &engine::ShearRow::middle_axial_strain);
-  column("middle_volumetric_strain", &engine::ShearRow::middle_volumetric_strain);
-  column("middle_radial_strain", &engine::ShearRow::middle_radial_strain);
-  column("sigma1_kPa", &engine::ShearRow::sigma1_kPa);
-  column("sigma3_kPa", &engine::ShearRow::sigma3_kPa);
-  column("middle_love_weber_q_kPa", &engine::ShearRow::middle_deviator_kPa);
-  column("porosity", &engine::ShearRow::porosity);
-  column("coordination", &engine::ShearRow::coordination);
-  column("inertial_number", &engine::ShearRow::inertial_number);
-  column("time_s", &engine::ShearRow::time_s);
+  for (const auto& col : engine::kShearColumns) add(col.name, engine::shear_column(r.rows, col.field));
 
   for (const auto& [name, value] : engine::named_values(engine::compute_responses(r.curve)))
     out.responses[name] = value;

@@ -37,6 +37,37 @@ struct ShearRow {
   double inertial_number = 0.0;       // I = rate d50 sqrt(rho / p)
 };
 
+// The extra columns of a shear curve, in output order: the name written in
+// curve.csv and stored in the database, and the ShearRow field it holds.
+struct ShearColumn {
+  const char* name;
+  double ShearRow::*field;
+};
+inline constexpr ShearColumn kShearColumns[] = {
+    {"global_axial_strain", &ShearRow::axial_strain},
+    {"global_volumetric_strain", &ShearRow::volumetric_strain},
+    {"global_radial_strain", &ShearRow::radial_strain},
+    {"middle_axial_strain", &ShearRow::middle_axial_strain},
+    {"middle_volumetric_strain", &ShearRow::middle_volumetric_strain},
+    {"middle_radial_strain", &ShearRow::middle_radial_strain},
+    {"sigma1_kPa", &ShearRow::sigma1_kPa},
+    {"sigma3_kPa", &ShearRow::sigma3_kPa},
+    {"middle_love_weber_q_kPa", &ShearRow::middle_deviator_kPa},
+    {"middle_love_weber_p_kPa", &ShearRow::middle_mean_stress_kPa},
+    {"porosity", &ShearRow::porosity},
+    {"coordination", &ShearRow::coordination},
+    {"inertial_number", &ShearRow::inertial_number},
+    {"time_s", &ShearRow::time_s},
+};
+
+// One column of the shear rows.
+inline std::vector<double> shear_column(const std::vector<ShearRow>& rows, double ShearRow::*field) {
+  std::vector<double> v;
+  v.reserve(rows.size());
+  for (const auto& row : rows) v.push_back(row.*field);
+  return v;
+}
+
 struct TriaxialProgress {
   std::string phase;      // "growth", "consolidation", "shear"
   double fraction = 0.0;  // of this phase, in [0, 1] (consolidation: of its step budget)
