@@ -1,5 +1,7 @@
 #include "study/spec_file.hpp"
 
+#include "study/toml_messages.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -48,64 +50,11 @@ std::string_view psd_diameter_unit() {
   return unit.substr(0, unit.find(','));
 }
 
-std::string type_phrase(const toml::node& n) {
-  switch (n.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a floating-point number";
-    case toml::node_type::boolean: return "a boolean";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::table: return "a table";
-    case toml::node_type::date:
-    case toml::node_type::time:
-    case toml::node_type::date_time: return "a date/time";
-    case toml::node_type::none: break;
-  }
-  return "nothing";
-}
-
-// The value as written, for messages (strings quoted, containers by type).
-std::string value_text(const toml::node& n) {
-  if (const auto* s = n.as_string()) return fmt::format("\"{}\"", s->get());
-  if (n.is_array() || n.is_table()) return type_phrase(n);
-  std::ostringstream out;
-  n.visit([&](const auto& v) { out << v; });
-  return out.str();
-}
-
-// Levenshtein distance, for "did you mean" on misspelt keys.
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = up;
-    }
-  }
-  return row[b.size()];
-}
-
-// "(did you mean X?)" when one candidate is close, else "(one of: ...)".
-std::string suggestion(std::string_view given, const std::vector<std::string>& candidates) {
-  const std::string* best = nullptr;
-  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
-  for (const auto& c : candidates) {
-    const std::size_t d = edit_distance(given, c);
-    if (d < best_distance) best_distance = d, best = &c;
-  }
-  if (best != nullptr) {
-    const bool prefix = best->starts_with(given) || given.starts_with(*best);
-    if (prefix || best_distance <= std::max<std::size_t>(3, given.size() / 3))
-      return "(did you mean " + *best + "?)";
-  }
-  std::string list;
-  for (const auto& c : candidates) list += (list.empty() ? "" : ", ") + c;
-  return "(one of: " + list + ")";
-}
+using detail::edit_distance;
+using detail::number_of;
+using detail::suggestion;
+using detail::type_phrase;
+using detail::value_text;
 
 // Reads one spec table; every message is "SOURCE:LINE: PREFIX.KEY ...".
 class SpecReader {
@@ -243,12 +192,6 @@ class SpecReader {
     // checks above only say which row is wrong, with its line and values.
     located(value.source(), [&] { engine::validate_psd(psd); });
     spec.psd = std::move(psd);
-  }
-
-  static std::optional<double> number_of(const toml::node& n) {
-    if (const auto* f = n.as_floating_point()) return f->get();
-    if (const auto* i = n.as_integer()) return static_cast<double>(i->get());
-    return std::nullopt;
   }
 
   static std::string choices(const ParameterInfo& info) {
