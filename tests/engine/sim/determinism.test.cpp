@@ -11,26 +11,19 @@
 
 #include <catch2/catch.hpp>
 
+#include "tests/support/split_mix64.hpp"
+
 #include "engine/contact/hertz_mindlin.hpp"
 #include "engine/contact/materials.hpp"
 #include "engine/protocol/triaxial_cell.hpp"
 #include "engine/sim/simulation.hpp"
 
 using namespace triaxcal::engine;
+using namespace triaxcal;
 
 namespace {
 
-// SplitMix64: a fixed, portable random sequence.
-struct SplitMix64 {
-  std::uint64_t state;
-  std::uint64_t next() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  double uniform(double lo, double hi) { return lo + (hi - lo) * static_cast<double>(next() >> 11) * 0x1.0p-53; }
-};
+using test_support::SplitMix64;
 
 struct Snapshot {
   Particles particles;
