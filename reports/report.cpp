@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "reports/plotter.hpp"
 #include "reports/tables.hpp"
 #include "study/analysis/interaction_plot.hpp"
 #include "study/run_outcome.hpp"
@@ -20,109 +21,6 @@
 namespace triaxcal::reports {
 namespace fs = std::filesystem;
 namespace {
-
-std::string slug(const std::string& s) {
-  std::string out;
-  for (const char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-') ? c : '_';
-  return out;
-}
-
-std::string pressure_slug(double p) { return slug(fmt::format("{:g}kPa", p)); }
-
-// A gnuplot single-quoted string.
-std::string gq(const std::string& s) {
-  std::string out = "'";
-  for (const char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
-// A label for gnuplot's enhanced text: underscores shown as such.
-std::string glabel(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    if (c == '_' || c == '^' || c == '{' || c == '}' || c == '@') out += '\\';
-    out += c;
-  }
-  return gq(out);
-}
-
-bool starts_with_bytes(const fs::path& p, const std::string& prefix) {
-  std::ifstream in(p, std::ios::binary);
-  std::string head(prefix.size(), '\0');
-  in.read(head.data(), static_cast<std::streamsize>(head.size()));
-  return in.gcount() == static_cast<std::streamsize>(prefix.size()) && head == prefix;
-}
-
-bool valid_svg(const fs::path& p) { return starts_with_bytes(p, "<?xml") || starts_with_bytes(p, "<svg"); }
-bool valid_png(const fs::path& p) { return starts_with_bytes(p, std::string("\x89PNG\r\n\x1a\n", 8)); }
-
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (const char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-struct Figure {
-  std::string stem;     // figures/<stem>.svg|png
-  std::string caption;
-};
-
-class Plotter {
- public:
-  Plotter(fs::path dir, std::string gnuplot) : dir_(std::move(dir)), gnuplot_(std::move(gnuplot)) {
-    fs::create_directories(dir_);
-    const std::string probe = shell_quote(gnuplot_) + " -e \"set terminal pngcairo\" >/dev/null 2>&1";
-    available_ = std::system((shell_quote(gnuplot_) + " --version >/dev/null 2>&1").c_str()) == 0;
-    png_terminal_ = std::system(probe.c_str()) == 0 ? "pngcairo size 800,600" : "png size 800,600";
-  }
-  bool available() const { return available_; }
-
-  // Writes the data file and runs the script; true when both files are valid.
-  bool draw(const std::string& stem, const std::string& data, const std::string& body, std::string& why) {
-    if (!available_) {
-      why = "gnuplot not found (" + gnuplot_ + ")";
-      return false;
-    }
-    const fs::path dat = dir_ / (stem + ".dat"), gp = dir_ / (stem + ".gp");
-    const fs::path svg = dir_ / (stem + ".svg"), png = dir_ / (stem + ".png");
-    const std::string tag = ".tmp-" + std::to_string(getpid());
-    const fs::path svg_tmp = svg.string() + tag, png_tmp = png.string() + tag;
-    write_file_atomic(dat.string(), data);
-    std::string b = body;
-    for (std::size_t at; (at = b.find("@DATA@")) != std::string::npos;) b.replace(at, 6, gq(dat.string()));
-    const std::string script = "# regenerate with: gnuplot " + gp.filename().string() +
-                               " (writes " + svg.filename().string() + " and " + png.filename().string() + ")\n" +
-                               "set terminal svg size 640,480 enhanced font 'Sans,11' background '#ffffff'\n" +
-                               "set output " + gq(svg_tmp.string()) + "\n" + b +
-                               "set terminal " + png_terminal_ + " enhanced font 'Sans,10'\n" +
-                               "set output " + gq(png_tmp.string()) + "\nreplot\nunset output\n";
-    write_file_atomic(gp.string(), script);
-    const fs::path log = dir_ / (stem + ".log");
-    const int rc = std::system((shell_quote(gnuplot_) + " " + shell_quote(gp.string()) + " >" + shell_quote(log.string()) +
-                                " 2>&1")
-                                   .c_str());
-    std::error_code ec;
-    if (rc != 0 || !fs::exists(svg_tmp) || !fs::exists(png_tmp) || !valid_svg(svg_tmp) || !valid_png(png_tmp)) {
-      std::ifstream in(log);
-      std::stringstream ss;
-      ss << in.rdbuf();
-      why = fmt::format("gnuplot failed (exit {}): {}", rc, ss.str().substr(0, 300));
-      fs::remove(svg_tmp, ec);
-      fs::remove(png_tmp, ec);
-      return false;
-    }
-    fs::rename(svg_tmp, svg);
-    fs::rename(png_tmp, png);
-    fs::remove(log, ec);
-    return true;
-  }
-
- private:
-  fs::path dir_;
-  std::string gnuplot_;
-  std::string png_terminal_;
-  bool available_ = false;
-};
 
 // A done run of the study with its factor values.
 struct RunPoint {
@@ -156,10 +54,6 @@ bool near(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max({std::
 
 bool grid_design(study::DesignKind k) { return k == study::DesignKind::pairwise || k == study::DesignKind::factorial; }
 
-std::string md_figure(const Figure& f) {
-  return fmt::format("![{0}](figures/{1}.svg)\n\n*{0}* ([PNG](figures/{1}.png), [gnuplot script](figures/{1}.gp))\n\n",
-                     f.caption, f.stem);
-}
 
 }  // namespace
 
