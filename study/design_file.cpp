@@ -145,9 +145,15 @@ class DesignReader {
     d.kind = static_cast<DesignKind>(k - kKindNames.begin());
 
     read_seeds(*required(study, node, "seeds", "the replicate seeds, e.g. seeds = [1, 2]"), d);
-    read_pressures(*required(study, node, "confining_pressures_kPa",
-                             "the confining pressures, e.g. confining_pressures_kPa = [100.0]"),
-                   d);
+    // Calibration and diagnosis designs take their pressures from the
+    // recordings or targets of [calibration]; a list given here is kept.
+    const bool targets_give_pressures = d.kind == DesignKind::calibrate || d.kind == DesignKind::diagnose;
+    if (targets_give_pressures && study.get("confining_pressures_kPa") == nullptr)
+      d.confining_pressures_kPa = {engine::default_of(kPressureKey)};
+    else
+      read_pressures(*required(study, node, "confining_pressures_kPa",
+                               "the confining pressures, e.g. confining_pressures_kPa = [100.0]"),
+                     d);
 
     if (const toml::node* pairs = study.get("pairs")) {
       if (d.kind != DesignKind::pairwise)

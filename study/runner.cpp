@@ -100,6 +100,12 @@ RunnerReport run_study(const Design& design, results_db::ResultsDb& db, const Ru
 
 RunnerReport run_study(const Design& design, results_db::ResultsDb& db, const RunnerOptions& options,
                        Executor& executor) {
+  return run_runs({design.name, to_string(design.kind), design.text, design.path}, expand_runs(design), db, options,
+                  executor);
+}
+
+RunnerReport run_runs(const results_db::StudyRecord& study, const std::vector<RunSpec>& all_runs,
+                      results_db::ResultsDb& db, const RunnerOptions& options, Executor& executor) {
   const auto t_start = Clock::now();
   RunnerReport report;
   double db_seconds = 0.0;
@@ -109,14 +115,18 @@ RunnerReport run_study(const Design& design, results_db::ResultsDb& db, const Ru
     db_seconds += seconds_since(t);
   };
 
-  const auto runs = expand_runs(design);
+  // A run asked for twice (two points that round onto one) runs once.
+  std::vector<RunSpec> runs;
+  std::set<std::string> seen;
+  for (const auto& run : all_runs)
+    if (seen.insert(run.key).second) runs.push_back(run);
   report.total = static_cast<int>(runs.size());
   std::deque<Job> todo;
   timed_db([&] {
     db.recover_stale_runs();
-    db.upsert_study({design.name, to_string(design.kind), design.text, design.path});
+    db.upsert_study(study);
     for (const auto& run : runs) {
-      db.attach_run(design.name, run.point, record_of(run));
+      db.attach_run(study.name, run.point, record_of(run));
       const auto stored = db.find_run(run.key);
       if (stored && stored->status == results_db::RunStatus::done) {
         ++report.already_done;

@@ -68,4 +68,11 @@ class Executor;
 RunnerReport run_study(const Design& design, results_db::ResultsDb& db, const RunnerOptions& options,
                        Executor& executor);
 
+// Runs an explicit list of runs for `study` (stored with upsert_study; each
+// run attached to it at its `point`), skipping those already done: what a
+// calibration asks for, point by point. Same storage, failure and
+// interruption rules as run_study.
+RunnerReport run_runs(const results_db::StudyRecord& study, const std::vector<RunSpec>& runs,
+                      results_db::ResultsDb& db, const RunnerOptions& options, Executor& executor);
+
 }  // namespace triaxcal::study

@@ -1,0 +1,106 @@
+// `triaxcal calibrate DESIGN.toml [--db FILE] [--out DIR] [--jobs N] [--mode surrogate|direct]`:
+// calibrate the free parameters of a design's [calibration] section against
+// its recordings, verifying with DEM runs stored in the results database.
+#include <filesystem>
+#include <fmt/core.h>
+#include <thread>
+#include <unistd.h>
+
+#include "cli/exit_status.hpp"
+#include "cli/interrupt.hpp"
+#include "cli/verbs.hpp"
+#include "engine/core/errors.hpp"
+#include "reports/calibration_report.hpp"
+#include "reports/report.hpp"
+#include "study/calibration/calibration.hpp"
+#include "study/calibration/db_evaluator.hpp"
+#include "study/design.hpp"
+
+namespace triaxcal::cli {
+namespace {
+
+struct CalibrateArgs {
+  std::string design;
+  std::string db = "results.db";
+  std::string out;
+  std::string mode;
+  int jobs = 0;
+  int budget = 0;
+};
+
+void run(const CalibrateArgs& a) {
+  const study::Design design = study::read_design_file(a.design);
+  if (design.kind != study::DesignKind::calibrate && design.kind != study::DesignKind::diagnose)
+    throw engine::InputError(a.design + ": study.kind is \"" + study::to_string(design.kind) +
+                             "\"; `triaxcal calibrate` needs kind = \"calibrate\" (use `triaxcal run` for studies)");
+  auto spec = study::calibration::read_calibration_spec(design);
+  if (a.mode == "direct") spec.mode = study::calibration::Mode::direct;
+  if (a.mode == "surrogate") spec.mode = study::calibration::Mode::surrogate;
+  if (a.budget > 0) spec.budget_runs = a.budget;
+  const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+
+  auto db = results_db::ResultsDb::open(a.db);
+  install_interrupt_handler();
+  study::RunnerOptions options;
+  options.cancelled = [] { return interrupted(); };
+  char host[256] = {};
+  if (gethostname(host, sizeof host - 1) == 0) options.host = host;
+  study::ThreadExecutor executor(jobs);
+  study::calibration::DbEvaluator evaluator(design, spec, db, executor, options, design.name);
+
+  for (const auto& t : spec.targets)
+    fmt::print(stderr, "test {:g} kPa{}: {} ({})\n", t.confining_pressure_kPa, t.held_out ? " (held out)" : "",
+               t.source, t.porosity_note);
+  study::calibration::CalibrateOptions copts;
+  copts.cancelled = [] { return interrupted(); };
+  copts.log = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
+  copts.final_axial_strain = design.base.final_axial_strain;
+  const auto result = study::calibration::calibrate(spec, design.seeds, evaluator, copts);
+  const std::string json = study::calibration::result_json(spec, result);
+  db.store_artifact(design.name, "calibration", "result", json);
+
+  fmt::print("calibration {} ({} mode): {}\n", design.name, study::calibration::to_string(spec.mode),
+             result.stop_reason);
+  for (std::size_t i = 0; i < result.best.size(); ++i)
+    fmt::print("  {} = {:.5g}\n", result.free[i].key, result.best[i]);
+  fmt::print("  verified misfit {:.4f}; {} DEM runs used ({} reused), budget {}{}\n", result.best_misfit,
+             result.runs_used, result.runs_reused, spec.budget_runs,
+             result.budget_exhausted ? " (exhausted)" : "");
+  if (result.replicate_scatter >= 0.0)
+    fmt::print("  replicate scatter (misfit between seeds at the answer) {:.4f}\n", result.replicate_scatter);
+  if (result.holdout_misfit) fmt::print("  held-out misfit {:.4f}\n", *result.holdout_misfit);
+  for (std::size_t i = 0; i < result.valley.lower.size(); ++i)
+    fmt::print("  valley {}: [{:.4g}, {:.4g}]{}\n", result.free[i].key, result.valley.lower[i], result.valley.upper[i],
+               result.valley.identified[i] ? "" : " (not identified)");
+  for (const auto& c : result.valley.combinations) fmt::print("  valley: {}\n", c);
+  for (const auto& n : result.notes) fmt::print("  note: {}\n", n);
+  if (!a.out.empty()) {
+    std::filesystem::create_directories(a.out);
+    reports::write_file_atomic((std::filesystem::path(a.out) / "calibration.json").string(), json);
+    const auto rep = reports::write_calibration_report(db, design.name, a.out);
+    fmt::print("report: {}\n", rep.index_path);
+    for (const auto& n : rep.notes) fmt::print("  note: {}\n", n);
+  }
+  if (interrupted())
+    throw ExitWith(kExitInterrupted, "interrupted: the runs finished so far are stored; run again to go on from them");
+  if (result.best.empty()) throw ExitWith(kExitRunFailed, "no DEM run succeeded: no calibration");
+}
+
+}  // namespace
+
+void add_calibrate_verb(CLI::App& app) {
+  auto args = std::make_shared<CalibrateArgs>();
+  auto* verb = app.add_subcommand("calibrate", "calibrate a design's free parameters against its recordings");
+  verb->add_option("design", args->design, "calibration design file (TOML, kind = \"calibrate\")")
+      ->required()
+      ->check(CLI::ExistingFile);
+  verb->add_option("--db", args->db, "results database (created when missing)");
+  verb->add_option("--out", args->out, "folder for calibration.json and the report");
+  verb->add_option("--jobs", args->jobs, "parallel runs (default: all cores)")->check(CLI::Range(1, 4096));
+  verb->add_option("--mode", args->mode, "surrogate (default) or direct (NLopt drives DEM runs)")
+      ->check(CLI::IsMember({"surrogate", "direct"}));
+  verb->add_option("--budget", args->budget, "override calibration.budget_runs")->check(CLI::Range(1, 1000000));
+  verb->callback([args] { run(*args); });
+}
+
+}  // namespace triaxcal::cli

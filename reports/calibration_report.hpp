@@ -1,0 +1,30 @@
+#pragma once
+// The report of a calibration (issue 6), from the database alone: the
+// calibration artifact (the calibration.json text, stored under the study
+// with kind "calibration", name "result") and the stored curves of its
+// verification runs.
+//   index.md                       parameters, verified misfit per test and
+//                                  curve, held-out error, budget, the valley
+//                                  of near-equivalent parameter sets
+//   calibration.json               the artifact as stored
+//   figures/calibration_curves_<p>.svg|png   simulated against recorded q/sigma3 and eps_v
+//   figures/calibration_valley.svg|png       the near-equivalent sets, pair by pair
+//   figures/calibration_convergence.svg|png  misfit of each evaluation and the best so far
+#include <string>
+
+#include "reports/report.hpp"
+#include "results_db/results_db.hpp"
+
+namespace triaxcal::reports {
+
+// Throws std::runtime_error when the study has no calibration stored.
+ReportResult write_calibration_report(const results_db::ResultsDb& db, const std::string& study,
+                                      const std::string& out_dir, const ReportOptions& options = {});
+
+// The Markdown section of the calibration (no heading level 1), with
+// figures under figures/ (drawn into `figures_dir`): what `triaxcal report`
+// adds for a calibration study.
+std::string calibration_section(const results_db::ResultsDb& db, const std::string& study,
+                                const std::string& figures_dir, const ReportOptions& options, ReportResult& result);
+
+}  // namespace triaxcal::reports

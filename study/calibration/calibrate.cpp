@@ -1,0 +1,401 @@
+// The calibration loop (issue 6): stored runs and a space-filling design,
+// a curve surrogate, NLopt on it, a DEM verification of the candidate,
+// refit, until the verified misfit stops improving or the budget is spent;
+// or NLopt driving DEM runs directly. Then replicates and held-out tests
+// at the answer, and the valley of near-equivalent parameter sets.
+#include <algorithm>
+#include <cmath>
+#include <fmt/core.h>
+#include <limits>
+#include <random>
+
+#include <Eigen/Dense>
+#include <nlopt.hpp>
+
+#include "engine/core/errors.hpp"
+
+#include "study/calibration/calibration.hpp"
+#include "study/calibration/optimizer.hpp"
+#include "study/calibration/surrogate.hpp"
+
+namespace triaxcal::study::calibration {
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double coded_distance(const std::vector<double>& a, const std::vector<double>& b) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
+  return std::sqrt(s);
+}
+
+// A Latin hypercube in coded space, from a fixed generator (reproducible).
+std::vector<std::vector<double>> latin_hypercube(int n, int k, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<std::vector<double>> pts(static_cast<std::size_t>(n), std::vector<double>(static_cast<std::size_t>(k)));
+  for (int j = 0; j < k; ++j) {
+    std::vector<int> perm(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) perm[static_cast<std::size_t>(i)] = i;
+    std::shuffle(perm.begin(), perm.end(), rng);
+    for (int i = 0; i < n; ++i)
+      pts[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] =
+          -1.0 + 2.0 * (perm[static_cast<std::size_t>(i)] + u(rng)) / n;
+  }
+  return pts;
+}
+
+// Of `candidates`, the one farthest from every point in `taken`.
+std::vector<double> farthest(const std::vector<std::vector<double>>& candidates,
+                             const std::vector<std::vector<double>>& taken) {
+  std::vector<double> best = candidates.front();
+  double best_d = -1.0;
+  for (const auto& c : candidates) {
+    double d = std::numeric_limits<double>::infinity();
+    for (const auto& t : taken) d = std::min(d, coded_distance(c, t));
+    if (d > best_d) best_d = d, best = c;
+  }
+  return best;
+}
+
+// The misfit of one evaluation over the given targets (NaN when a run failed).
+double misfit_over(const Evaluation& e, const std::vector<int>& targets) {
+  std::vector<TestMisfit> per_test;
+  for (int t : targets) {
+    std::vector<TestMisfit> seeds;
+    for (const auto& r : e.runs)
+      if (r.target == t) {
+        if (!r.ok) return kNaN;
+        seeds.push_back(r.misfit);
+      }
+    if (seeds.empty()) return kNaN;
+    TestMisfit m;
+    m.total = overall_misfit(seeds);
+    per_test.push_back(m);
+  }
+  return overall_misfit(per_test);
+}
+
+class Loop {
+ public:
+  Loop(const CalibrationSpec& spec, const std::vector<std::uint64_t>& seeds, Evaluator& ev, const CalibrateOptions& o)
+      : spec_(spec), seeds_(seeds), ev_(ev), o_(o), k_(static_cast<int>(spec.free.size())) {
+    for (std::size_t i = 0; i < spec.targets.size(); ++i)
+      (spec.targets[i].held_out ? holdout_ : fitted_).push_back(static_cast<int>(i));
+    per_point_ = static_cast<int>(fitted_.size() * seeds_.size());
+    replicate_cost_ = spec.replicate_seeds * static_cast<int>(fitted_.size());
+    holdout_cost_ = static_cast<int>(holdout_.size() * seeds_.size());
+    // The answer's replicates and held-out tests are paid for first; the
+    // search gets what is left (at least one point).
+    search_budget_ = std::max(per_point_, spec.budget_runs - replicate_cost_ - holdout_cost_);
+  }
+
+  CalibrationResult run() {
+    r_.free = spec_.free;
+    const auto stored = ev_.stored(fitted_, seeds_);
+    for (const auto& e : stored) add(e);
+    log(fmt::format("{} stored point(s) fit this calibration", stored.size()));
+    if (spec_.mode == Mode::direct) direct();
+    else surrogate_loop();
+    finish();
+    return std::move(r_);
+  }
+
+ private:
+  void log(const std::string& s) const {
+    if (o_.log) o_.log(s);
+  }
+  bool cancelled() const { return o_.cancelled && o_.cancelled(); }
+  bool can_afford(int points) const { return r_.runs_used + points * per_point_ <= search_budget_; }
+
+  void add(Evaluation e) {
+    e.misfit = misfit_over(e, fitted_);
+    r_.runs_used += e.new_runs;
+    for (const auto& run : e.runs) {
+      if (!run.ok) ++r_.failed_runs;
+    }
+    if (e.origin == "stored") r_.runs_reused += static_cast<int>(e.runs.size());
+    if (std::isfinite(e.misfit) && (r_.best.empty() || e.misfit < r_.best_misfit)) {
+      r_.best = e.values;
+      r_.best_misfit = e.misfit;
+      r_.best_runs = e.runs;
+    }
+    r_.history.push_back(std::move(e));
+  }
+
+  void evaluate(const std::vector<std::vector<double>>& coded, const std::string& origin) {
+    std::vector<std::vector<double>> values;
+    for (const auto& c : coded) values.push_back(from_coded(spec_.free, c));
+    for (auto& e : ev_.evaluate(values, fitted_, seeds_, origin)) {
+      add(std::move(e));
+      const auto& h = r_.history.back();
+      std::string vals;
+      for (std::size_t i = 0; i < spec_.free.size(); ++i)
+        vals += fmt::format("{}{}={:.4g}", i ? " " : "", spec_.free[i].key, h.values[i]);
+      log(fmt::format("{:>4} runs  {:<13} {}  misfit {:.4f}  (best {:.4f})", r_.runs_used, origin, vals, h.misfit,
+                      r_.best.empty() ? kNaN : r_.best_misfit));
+    }
+  }
+
+  std::vector<std::vector<double>> coded_points() const {
+    std::vector<std::vector<double>> pts;
+    for (const auto& e : r_.history) pts.push_back(to_coded(spec_.free, e.values));
+    return pts;
+  }
+
+  int ok_points() const {
+    return static_cast<int>(std::count_if(r_.history.begin(), r_.history.end(),
+                                          [](const Evaluation& e) { return std::isfinite(e.misfit); }));
+  }
+
+  std::vector<std::vector<double>> grids() const {
+    std::vector<std::vector<double>> g;
+    for (int t : fitted_) g.push_back(strain_grid(spec_.targets[static_cast<std::size_t>(t)], final_strain_, spec_.grid_points));
+    return g;
+  }
+
+  void surrogate_loop() {
+    // 1. Space-filling points where the stored ones are too few.
+    const int wanted = spec_.initial_samples > 0 ? spec_.initial_samples : 2 * (k_ + 1);
+    int missing = wanted - ok_points();
+    if (missing > 0) {
+      missing = std::min(missing, (search_budget_ - r_.runs_used) / per_point_);
+      auto lhs = latin_hypercube(std::max(missing, 1), k_, 0x5eed + static_cast<std::uint64_t>(k_));
+      lhs.resize(static_cast<std::size_t>(std::max(missing, 0)));
+      if (!lhs.empty()) evaluate(lhs, "space-filling");
+    }
+    // 2. Surrogate, optimise, verify, refit, in a trust region about the
+    // best verified point (coded half-width `radius`): it grows when the
+    // surrogate's predicted improvement is borne out by the DEM and shrinks
+    // when it is not, so the search cannot chase the surrogate's
+    // extrapolation into a corner.
+    CurveSurrogate sur(spec_, fitted_, grids());
+    int stall = 0;
+    double radius = 0.5;
+    std::mt19937_64 rng(0xca11b);
+    while (!cancelled()) {
+      if (!can_afford(1)) {
+        r_.budget_exhausted = true;
+        r_.stop_reason = fmt::format("the budget of {} runs is spent", spec_.budget_runs);
+        break;
+      }
+      const auto best = to_coded(spec_.free, r_.best.empty() ? std::vector<double>(spec_.free.size(), 0.0) : r_.best);
+      if (r_.best.empty() || !sur.fit(r_.history, best, radius)) {
+        log("too few successful points for a surrogate: one more space-filling point");
+        std::vector<std::vector<double>> cand = latin_hypercube(64, k_, rng());
+        evaluate({farthest(cand, coded_points())}, "space-filling");
+        continue;
+      }
+      r_.surrogate = sur.description();
+      std::vector<double> lower(static_cast<std::size_t>(k_)), upper(static_cast<std::size_t>(k_));
+      for (int i = 0; i < k_; ++i) {
+        lower[static_cast<std::size_t>(i)] = std::max(-1.0, best[static_cast<std::size_t>(i)] - radius);
+        upper[static_cast<std::size_t>(i)] = std::min(1.0, best[static_cast<std::size_t>(i)] + radius);
+      }
+      std::vector<std::vector<double>> starts{best};
+      const Minimum m =
+          minimise_multistart([&](const std::vector<double>& x) { return sur.misfit(x); }, lower, upper, starts);
+      if (!m.note.empty()) r_.notes.push_back("NLopt: " + m.note);
+      std::vector<double> candidate = m.x;
+      std::string origin = "surrogate";
+      const auto taken = coded_points();
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& t : taken) nearest = std::min(nearest, coded_distance(candidate, t));
+      if (nearest < 0.1 * radius) {
+        // The surrogate's answer is (nearly) verified already: explore the
+        // trust region instead (its point farthest from the others), so
+        // that the next fit learns something.
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        std::vector<std::vector<double>> cand(200, best);
+        for (auto& c : cand)
+          for (std::size_t i = 0; i < c.size(); ++i) c[i] = lower[i] + u(rng) * (upper[i] - lower[i]);
+        candidate = farthest(cand, taken);
+        origin = "exploration";
+      }
+      const double before = r_.best_misfit;
+      const double predicted = sur.misfit(candidate);
+      const double predicted_at_best = sur.misfit(best);
+      evaluate({candidate}, origin);
+      const double got = r_.history.back().misfit;
+      log(fmt::format("      surrogate predicted {:.4f}, DEM gave {:.4f}; trust radius {:.3f}", predicted, got, radius));
+      const double promised = predicted_at_best - predicted;
+      const double achieved = before - got;
+      if (std::isfinite(got) && promised > 0.0 && achieved >= 0.5 * promised && got < before) radius = std::min(1.0, 2.0 * radius);
+      else if (!(std::isfinite(got) && got < before)) radius *= 0.5;
+      if (std::isfinite(got) && got < before * (1.0 - spec_.tolerance)) stall = 0;
+      else ++stall;
+      if (stall >= spec_.patience) {
+        r_.converged = true;
+        r_.stop_reason = fmt::format("the verified misfit improved by less than {:g} % in {} verifications",
+                                     100.0 * spec_.tolerance, spec_.patience);
+        break;
+      }
+      if (radius < 0.02) {
+        r_.converged = true;
+        r_.stop_reason = "the trust region shrank below 0.02 (coded): no better point near the answer";
+        break;
+      }
+    }
+    if (cancelled() && r_.stop_reason.empty()) r_.stop_reason = "interrupted";
+    if (sur.points() > 0 && r_.surrogate.empty()) r_.surrogate = sur.description();
+  }
+
+  void direct() {
+    r_.surrogate = "none (direct mode: NLopt BOBYQA evaluates the DEM misfit itself)";
+    const int max_eval = std::max(1, (search_budget_ - r_.runs_used) / per_point_);
+    std::vector<double> start(static_cast<std::size_t>(k_), 0.0);
+    if (!o_.start.empty()) start = to_coded(spec_.free, o_.start);
+    else if (!r_.best.empty()) start = to_coded(spec_.free, r_.best);
+    int evaluations = 0;
+    const Minimum m = minimise_local(
+        [&](const std::vector<double>& x) {
+          if (cancelled() || !can_afford(1) || evaluations >= max_eval)
+            throw nlopt::forced_stop();
+          ++evaluations;
+          evaluate({x}, "direct");
+          return r_.history.back().misfit;
+        },
+        start, max_eval, 0.5, 1e-3);
+    if (!m.note.empty() && m.note.find("forced stop") == std::string::npos) r_.notes.push_back("NLopt: " + m.note);
+    r_.budget_exhausted = !can_afford(1) || evaluations >= max_eval;
+    r_.converged = !r_.budget_exhausted && !cancelled();
+    r_.stop_reason = cancelled()           ? "interrupted"
+                     : r_.budget_exhausted ? fmt::format("the budget of {} runs is spent", spec_.budget_runs)
+                                           : "BOBYQA converged (relative step below 1e-3)";
+  }
+
+  void finish() {
+    if (r_.best.empty()) {
+      r_.notes.push_back("no point was evaluated successfully: no answer");
+      if (r_.stop_reason.empty()) r_.stop_reason = "no successful run";
+      return;
+    }
+    // Replicate scatter at the answer: the same parameters with other seeds,
+    // compared with the answer's own runs as if they were the recordings.
+    if (spec_.replicate_seeds > 0 && !cancelled() &&
+        r_.runs_used + replicate_cost_ <= spec_.budget_runs) {
+      std::vector<std::uint64_t> rep;
+      for (int i = 0; i < spec_.replicate_seeds; ++i) rep.push_back(seeds_.back() + 1000 + static_cast<std::uint64_t>(i));
+      auto evs = ev_.evaluate({r_.best}, fitted_, rep, "replicate");
+      if (!evs.empty()) {
+        auto& e = evs.front();
+        r_.runs_used += e.new_runs;
+        std::vector<TestMisfit> between;
+        for (const auto& rr : e.runs) {
+          const auto mine = std::find_if(r_.best_runs.begin(), r_.best_runs.end(),
+                                         [&](const TestRun& x) { return x.target == rr.target && x.ok; });
+          if (!rr.ok || mine == r_.best_runs.end()) continue;
+          Target as_target = spec_.targets[static_cast<std::size_t>(rr.target)];
+          as_target.curve = rr.curve;
+          as_target.responses = rr.responses;
+          between.push_back(test_misfit(mine->curve, mine->responses, as_target, spec_));
+        }
+        if (!between.empty()) r_.replicate_scatter = overall_misfit(between);
+        e.misfit = kNaN;
+        r_.history.push_back(std::move(e));
+      }
+    } else if (spec_.replicate_seeds > 0) {
+      r_.notes.push_back("no budget left for the replicate runs: the valley uses the best misfit alone");
+    }
+    // Held-out tests at the answer.
+    if (!holdout_.empty() && !cancelled() && r_.runs_used + holdout_cost_ <= spec_.budget_runs) {
+      auto evs = ev_.evaluate({r_.best}, holdout_, seeds_, "held-out");
+      if (!evs.empty()) {
+        auto& e = evs.front();
+        r_.runs_used += e.new_runs;
+        const double m = misfit_over(e, holdout_);
+        if (std::isfinite(m)) r_.holdout_misfit = m;
+        for (const auto& run : e.runs) r_.best_runs.push_back(run);
+        e.misfit = kNaN;
+        r_.history.push_back(std::move(e));
+      }
+    }
+    if (spec_.mode == Mode::surrogate) valley();
+    if (r_.runs_used >= spec_.budget_runs) r_.budget_exhausted = true;
+  }
+
+  void valley() {
+    CurveSurrogate sur(spec_, fitted_, grids());
+    if (!sur.fit(r_.history)) return;
+    Valley& v = r_.valley;
+    const double s = std::max(r_.replicate_scatter, 0.0);
+    // Near-equivalent: excess misfit over the best within the replicate
+    // scatter (without replicates, within 10 % of the best).
+    v.threshold = r_.replicate_scatter >= 0.0 ? std::sqrt(r_.best_misfit * r_.best_misfit + s * s) : 1.1 * r_.best_misfit;
+    std::mt19937_64 rng(0x7a11e1);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::vector<std::vector<double>> inside;
+    for (int i = 0; i < 40000; ++i) {
+      std::vector<double> x(static_cast<std::size_t>(k_));
+      for (auto& c : x) c = u(rng);
+      if (sur.misfit(x) <= v.threshold) inside.push_back(std::move(x));
+    }
+    inside.push_back(to_coded(spec_.free, r_.best));
+    v.samples = static_cast<int>(inside.size());
+    v.lower.assign(static_cast<std::size_t>(k_), std::numeric_limits<double>::infinity());
+    v.upper.assign(static_cast<std::size_t>(k_), -std::numeric_limits<double>::infinity());
+    Eigen::MatrixXd X(static_cast<Eigen::Index>(inside.size()), k_);
+    for (std::size_t i = 0; i < inside.size(); ++i) {
+      const auto val = from_coded(spec_.free, inside[i]);
+      for (int j = 0; j < k_; ++j) {
+        X(static_cast<Eigen::Index>(i), j) = inside[i][static_cast<std::size_t>(j)];
+        v.lower[static_cast<std::size_t>(j)] = std::min(v.lower[static_cast<std::size_t>(j)], val[static_cast<std::size_t>(j)]);
+        v.upper[static_cast<std::size_t>(j)] = std::max(v.upper[static_cast<std::size_t>(j)], val[static_cast<std::size_t>(j)]);
+      }
+      if (v.points.size() < 400) v.points.push_back(val);
+    }
+    const Eigen::RowVectorXd mean = X.colwise().mean();
+    const Eigen::MatrixXd C = (X.rowwise() - mean).transpose() * (X.rowwise() - mean) /
+                              std::max<double>(1.0, static_cast<double>(X.rows() - 1));
+    v.correlation.assign(static_cast<std::size_t>(k_), std::vector<double>(static_cast<std::size_t>(k_), 0.0));
+    for (int i = 0; i < k_; ++i)
+      for (int j = 0; j < k_; ++j) {
+        const double d = std::sqrt(C(i, i) * C(j, j));
+        v.correlation[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = d > 0.0 ? C(i, j) / d : (i == j ? 1.0 : 0.0);
+      }
+    v.identified.resize(static_cast<std::size_t>(k_));
+    for (int j = 0; j < k_; ++j) {
+      const auto lo = to_coded(spec_.free, v.lower), hi = to_coded(spec_.free, v.upper);
+      v.identified[static_cast<std::size_t>(j)] = (hi[static_cast<std::size_t>(j)] - lo[static_cast<std::size_t>(j)]) / 2.0 <= 0.25;
+    }
+    for (int i = 0; i < k_; ++i)
+      for (int j = i + 1; j < k_; ++j) {
+        const double c = v.correlation[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)];
+        if (std::abs(c) >= 0.6 && (!v.identified[static_cast<std::size_t>(i)] || !v.identified[static_cast<std::size_t>(j)]))
+          v.combinations.push_back(fmt::format(
+              "{} and {} trade off (r = {:+.2f}): near-equivalent fits {} one {} the other", spec_.free[static_cast<std::size_t>(i)].key,
+              spec_.free[static_cast<std::size_t>(j)].key, c, c < 0 ? "lower" : "raise", c < 0 ? "as they raise" : "with"));
+      }
+    for (int j = 0; j < k_; ++j)
+      if (!v.identified[static_cast<std::size_t>(j)] &&
+          std::none_of(v.combinations.begin(), v.combinations.end(),
+                       [&](const std::string& s) { return s.find(spec_.free[static_cast<std::size_t>(j)].key) != std::string::npos; }))
+        v.combinations.push_back(spec_.free[static_cast<std::size_t>(j)].key +
+                                 " is poorly determined: the recordings hardly constrain it over its range");
+  }
+
+ public:
+  double final_strain_ = 0.15;
+
+ private:
+  const CalibrationSpec& spec_;
+  const std::vector<std::uint64_t>& seeds_;
+  Evaluator& ev_;
+  const CalibrateOptions& o_;
+  int k_;
+  std::vector<int> fitted_, holdout_;
+  int per_point_ = 1, replicate_cost_ = 0, holdout_cost_ = 0, search_budget_ = 0;
+  CalibrationResult r_;
+};
+
+}  // namespace
+
+CalibrationResult calibrate(const CalibrationSpec& spec, const std::vector<std::uint64_t>& seeds, Evaluator& evaluator,
+                            const CalibrateOptions& options) {
+  if (spec.free.empty()) throw engine::InputError("calibration: no free parameter");
+  if (seeds.empty()) throw engine::InputError("calibration: no seed");
+  Loop loop(spec, seeds, evaluator, options);
+  loop.final_strain_ = options.final_axial_strain;
+  return loop.run();
+}
+
+}  // namespace triaxcal::study::calibration

@@ -1,0 +1,239 @@
+#pragma once
+// Calibration against recordings (issue 6): find the free microparameters
+// that make the DEM reproduce recorded drained triaxial tests, verify the
+// answer with real DEM runs, and say how unique it is.
+//
+// The design file (extends the study design format; DESIGN.md section 7):
+//
+//   [study]
+//   name = "dobrany-calibration"
+//   kind = "calibrate"
+//   seeds = [1]
+//   [base.material] ...                        # the base spec
+//   [calibration]
+//   recordings = "data/dobrany_sand_cid"       # folder, relative to the design file
+//   # targets = { "100" = { phi_peak_deg = 38.0, E50_MPa = 40.0 } }   (instead of recordings; kPa -> responses)
+//   free = { "material.sliding_friction" = [0.1, 1.0], "material.rolling_friction" = [0.0, 0.6] }
+//   objective = "curves"                       # curves | responses | both
+//   budget_runs = 60
+//   holdout_kPa = []                           # confining pressures left out of the fit
+//   # Optional (defaults shown):
+//   # mode = "surrogate"                       # surrogate | direct (NLopt drives DEM runs)
+//   # weights = { q = 1.0, volumetric = 1.0, responses = 1.0 }
+//   # responses = ["phi_peak_deg", "phi_cs_deg", "psi_max_deg", "E50_MPa"]
+//   # initial_samples = 0                      # space-filling points before the first fit (0: 2 x (free + 1))
+//   # tolerance = 0.01                         # relative improvement that counts as progress
+//   # patience = 4                             # verifications without progress before stopping
+//   # grid_points = 40                         # common strain grid of the curve misfit
+//   # void_ratio_limits = [0.35, 0.75]         # the sand's e_min, e_max (porosity mapping, below)
+//   # sphere_porosity_limits = [0.36, 0.44]    # the spheres' densest and loosest porosity
+//   # replicate_seeds = 1                      # extra seeds run at the answer (replicate scatter)
+//   # set = { "material.rolling_model" = "epsd2" }   # settings applied to every run (diagnosis uses it)
+//
+// Porosity: where recordings give `initial_void_ratio` and the sand's
+// limits are known (void_ratio_limits, or the headers `min_void_ratio`,
+// `max_void_ratio`), each test's specimen porosity follows from its
+// relative density Dr = (e_max - e0)/(e_max - e_min), mapped linearly onto
+// the spheres' porosity range: n = n_loose - Dr (n_loose - n_dense).
+// Spheres cannot pack as densely as a well-graded sand (n = e/(1+e) of the
+// real specimen is not reachable), so the void ratio itself is not used;
+// relative density carries what matters, the density state of each test.
+// Without the limits every test uses the base porosity (said in the report);
+// `specimen.porosity` may also be a free parameter.
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/measure/test_curve.hpp"
+#include "engine/protocol/triaxial_spec.hpp"
+#include "study/design.hpp"
+
+namespace triaxcal::study::calibration {
+
+enum class Objective { curves, responses, both };
+enum class Mode { surrogate, direct };
+std::string to_string(Objective o);
+std::string to_string(Mode m);
+
+struct FreeParameter {
+  std::string key;     // a numeric parameter-table key
+  double lower = 0.0;  // key units
+  double upper = 0.0;
+  bool log_scale = false;  // searched in log space (positive bounds spanning a factor > 4)
+};
+
+// One laboratory test to reproduce (one confining pressure).
+struct Target {
+  double confining_pressure_kPa = 0.0;
+  std::string source;                        // the recording's path, or "targets"
+  std::optional<engine::TestCurve> curve;    // from a recording
+  std::map<std::string, double> responses;   // the recording's responses, or the given targets
+  std::map<std::string, std::string> header; // the recording's header
+  double porosity = 0.0;                     // specimen porosity this test runs at
+  std::string porosity_note;                 // how it was chosen
+  bool held_out = false;
+};
+
+struct Weights {
+  double q = 1.0;           // q/sigma3 curve
+  double volumetric = 1.0;  // eps_v curve
+  double responses = 1.0;
+};
+
+struct CalibrationSpec {
+  std::vector<FreeParameter> free;
+  std::vector<Target> targets;               // ascending pressure
+  Objective objective = Objective::curves;
+  Mode mode = Mode::surrogate;
+  Weights weights;
+  std::vector<std::string> responses{"phi_peak_deg", "phi_cs_deg", "psi_max_deg", "E50_MPa"};
+  int budget_runs = 60;
+  int initial_samples = 0;   // 0: 2 x (free + 1)
+  double tolerance = 0.01;
+  int patience = 4;
+  int grid_points = 40;
+  int replicate_seeds = 1;
+  std::map<std::string, double> set_values;        // numeric settings for every run
+  std::map<std::string, std::string> set_choices;  // choice settings for every run
+  std::string recordings_dir;                      // resolved folder ("" with targets)
+};
+
+// Reads the [calibration] section of a calibrate/diagnose design (and the
+// recordings it names). Throws engine::InputError naming the file, line and
+// key at fault: unknown keys, a free key that is not numeric, bounds outside
+// the key's declared range or not ascending, a missing or empty recordings
+// folder, a recording that fails to read (its own file:line), a held-out
+// pressure no recording has, an objective of curves with targets only.
+CalibrationSpec read_calibration_spec(const Design& design);
+
+// The complete inputs of one DEM run: the base spec with the settings, the
+// free values (key units, in spec.free order), the target's pressure,
+// porosity, specimen shape and size and measurement, and the seed.
+engine::TriaxialSpec spec_for(const Design& design, const CalibrationSpec& spec, const Target& target,
+                              const std::vector<double>& values, std::uint64_t seed);
+
+// Coded coordinates in [-1, 1] (log space for log_scale parameters).
+std::vector<double> to_coded(const std::vector<FreeParameter>& free, const std::vector<double>& values);
+std::vector<double> from_coded(const std::vector<FreeParameter>& free, const std::vector<double>& coded);
+
+// ---- Misfit (pure functions) -------------------------------------------
+
+// The misfit of one simulated test against its target. Curves: both curves
+// are interpolated onto a common grid of `grid_points` axial strains over
+// (0, min(recorded, simulated final strain)]; the q residual is in q/sigma3,
+// normalised by the recorded peak q/sigma3; the eps_v residual is normalised
+// by the recorded eps_v range (max - min, at least 1e-3). Each curve's
+// misfit is its normalised RMSE. Responses: RMS of the relative errors
+// (sim - target)/|target| of the named responses the target has.
+// total = sqrt of the weighted mean of the squares of the parts the
+// objective uses.
+struct TestMisfit {
+  double q = 0.0;           // NRMSE of q/sigma3 (NaN when no curve)
+  double volumetric = 0.0;  // NRMSE of eps_v
+  double responses = 0.0;   // RMS relative error
+  double total = 0.0;
+};
+TestMisfit test_misfit(const engine::TestCurve& simulated, const std::map<std::string, double>& simulated_responses,
+                       const Target& target, const CalibrationSpec& spec);
+
+// Overall misfit: sqrt(mean over tests of total^2).
+double overall_misfit(const std::vector<TestMisfit>& tests);
+
+// The features a surrogate models for one test: q/sigma3 and eps_v on the
+// common grid, then the responses in spec.responses order (NaN when absent).
+std::vector<double> strain_grid(const Target& target, double simulated_final_strain, int points);
+double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at);
+
+// ---- The calibration ------------------------------------------------------
+
+// One DEM-evaluated parameter point: every fitted test (and held-out tests
+// when run), one entry per (target, seed).
+struct TestRun {
+  int target = 0;  // index into spec.targets
+  std::uint64_t seed = 0;
+  std::string key;  // run key in the database
+  bool ok = false;
+  std::string error;
+  engine::TestCurve curve;
+  std::map<std::string, double> responses;
+  TestMisfit misfit;
+};
+
+struct Evaluation {
+  std::vector<double> values;     // key units, spec.free order
+  std::vector<TestRun> runs;
+  double misfit = 0.0;            // overall over fitted targets; NaN when a run failed
+  std::string origin;             // "stored", "space-filling", "surrogate", "exploration", "direct", "replicate"
+  int new_runs = 0;               // DEM runs this evaluation cost (0 when all were stored)
+};
+
+// Runs (or finds stored) DEM tests. The calibration asks for a batch of
+// points at once, so an implementation can run them in parallel.
+class Evaluator {
+ public:
+  virtual ~Evaluator() = default;
+  // For each point, the runs of the given targets at the given seeds.
+  virtual std::vector<Evaluation> evaluate(const std::vector<std::vector<double>>& points,
+                                           const std::vector<int>& targets, const std::vector<std::uint64_t>& seeds,
+                                           const std::string& origin) = 0;
+  // Points already stored that fit the design (no DEM cost).
+  virtual std::vector<Evaluation> stored(const std::vector<int>& targets, const std::vector<std::uint64_t>& seeds) = 0;
+};
+
+// The valley of near-equivalent parameter sets: surrogate points whose
+// predicted misfit is within the threshold (best verified misfit combined
+// with the replicate scatter) of the best.
+struct Valley {
+  double threshold = 0.0;
+  int samples = 0;                          // surrogate points inside
+  std::vector<double> lower, upper;         // per free parameter (key units)
+  std::vector<std::vector<double>> correlation;  // of the coded values inside
+  std::vector<bool> identified;             // range below 25 % of the bounds
+  std::vector<std::string> combinations;    // plain words for the poorly determined directions
+  std::vector<std::vector<double>> points;  // up to 400 points inside (key units), for the figure
+};
+
+struct CalibrationResult {
+  std::vector<FreeParameter> free;
+  std::vector<double> best;                 // key units
+  double best_misfit = 0.0;                 // verified, overall over fitted targets
+  std::vector<TestRun> best_runs;           // the verification runs at best (fitted and held out)
+  std::vector<Evaluation> history;          // every evaluation, in order
+  int runs_used = 0;                        // new DEM runs
+  int runs_reused = 0;                      // stored runs used
+  int failed_runs = 0;
+  bool budget_exhausted = false;
+  bool converged = false;
+  std::string stop_reason;
+  std::string surrogate;                    // what was modelled, in words
+  double replicate_scatter = -1.0;          // overall misfit between replicate seeds at best (< 0: not measured)
+  std::optional<double> holdout_misfit;     // overall over held-out targets at best
+  Valley valley;
+  std::vector<std::string> notes;           // NLopt failures, failed runs, porosity choices
+};
+
+struct CalibrateOptions {
+  std::function<bool()> cancelled;
+  std::function<void(const std::string&)> log;  // one line per step
+  // Starting point (key units) for the direct mode and the first local
+  // search; empty: the centre of the bounds.
+  std::vector<double> start;
+  // The runs' final axial strain (the base spec's): the surrogate's strain
+  // grids end at the smaller of it and each recording's last strain.
+  double final_axial_strain = 0.15;
+};
+
+// The calibration loop (surrogate or direct mode, spec.mode). Never throws
+// for failed runs, NLopt failures or an exhausted budget: the result says
+// what was reached. Throws engine::InputError only for a spec it cannot use.
+CalibrationResult calibrate(const CalibrationSpec& spec, const std::vector<std::uint64_t>& seeds, Evaluator& evaluator,
+                            const CalibrateOptions& options = {});
+
+// calibration.json: parameters, misfit {overall, per_test}, runs_used,
+// budget_exhausted, and the rest of the result.
+std::string result_json(const CalibrationSpec& spec, const CalibrationResult& result);
+
+}  // namespace triaxcal::study::calibration

@@ -1,0 +1,126 @@
+#include "study/calibration/db_evaluator.hpp"
+
+#include <fmt/core.h>
+#include <map>
+#include <set>
+
+#include "engine/measure/responses.hpp"
+#include "engine/protocol/spec_access.hpp"
+#include "study/run_outcome.hpp"
+#include "study/spec_file.hpp"
+
+namespace triaxcal::study::calibration {
+
+DbEvaluator::DbEvaluator(const Design& design, const CalibrationSpec& spec, results_db::ResultsDb& db,
+                         Executor& executor, RunnerOptions options, std::string study)
+    : design_(design), spec_(spec), db_(db), executor_(executor), options_(std::move(options)), study_(std::move(study)) {}
+
+TestRun DbEvaluator::load(int target, std::uint64_t seed, const std::string& key) const {
+  TestRun r;
+  r.target = target;
+  r.seed = seed;
+  r.key = key;
+  const auto stored = db_.find_run(key);
+  if (!stored || stored->status != results_db::RunStatus::done) {
+    r.error = stored ? (stored->error.empty() ? "not run (" + results_db::to_string(stored->status) + ")" : stored->error)
+                     : "not run";
+    return r;
+  }
+  const auto curve = db_.curve(key);
+  if (!curve) {
+    r.error = "stored run has no curve";
+    return r;
+  }
+  const Target& t = spec_.targets[static_cast<std::size_t>(target)];
+  const auto m = t.header.find("measurement");
+  try {
+    r.curve = curve_from_stored(*curve, t.confining_pressure_kPa, m == t.header.end() ? "global" : m->second);
+    r.responses = db_.responses(key);
+    r.misfit = test_misfit(r.curve, r.responses, t, spec_);
+    r.ok = true;
+  } catch (const std::exception& e) {
+    r.error = e.what();
+  }
+  return r;
+}
+
+std::vector<Evaluation> DbEvaluator::evaluate(const std::vector<std::vector<double>>& points,
+                                              const std::vector<int>& targets, const std::vector<std::uint64_t>& seeds,
+                                              const std::string& origin) {
+  std::vector<RunSpec> runs;
+  std::vector<Evaluation> out(points.size());
+  std::set<std::string> done_before;
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    out[p].values = points[p];
+    out[p].origin = origin;
+    const int point = next_point_++;
+    for (int t : targets)
+      for (auto seed : seeds) {
+        RunSpec r;
+        r.spec = spec_for(design_, spec_, spec_.targets[static_cast<std::size_t>(t)], points[p], seed);
+        r.key = run_key(r.spec);
+        r.point = point;
+        for (std::size_t i = 0; i < spec_.free.size(); ++i) r.values[spec_.free[i].key] = points[p][i];
+        r.seed = seed;
+        r.confining_pressure_kPa = spec_.targets[static_cast<std::size_t>(t)].confining_pressure_kPa;
+        if (const auto s = db_.find_run(r.key); s && s->status == results_db::RunStatus::done) done_before.insert(r.key);
+        runs.push_back(std::move(r));
+      }
+  }
+  run_runs({study_, to_string(design_.kind), design_.text, design_.path}, runs, db_, options_, executor_);
+  std::set<std::string> counted;
+  std::size_t i = 0;
+  for (std::size_t p = 0; p < points.size(); ++p)
+    for (int t : targets)
+      for (auto seed : seeds) {
+        const auto& key = runs[i++].key;
+        out[p].runs.push_back(load(t, seed, key));
+        // A run is paid for once, by the first point that asked for it.
+        if (!done_before.count(key) && counted.insert(key).second) ++out[p].new_runs;
+      }
+  return out;
+}
+
+std::vector<Evaluation> DbEvaluator::stored(const std::vector<int>& targets, const std::vector<std::uint64_t>& seeds) {
+  // Candidate runs: done runs at one of the targets' pressures and seeds.
+  const auto rows = db_.query("SELECT key, spec_text FROM runs WHERE status = 'done'");
+  std::set<std::string> done;
+  std::set<std::vector<double>> candidates;
+  for (const auto& row : rows.rows) {
+    if (!row[0] || !row[1]) continue;
+    done.insert(*row[0]);
+    try {
+      const auto spec = spec_from_toml(parse_toml_text(*row[1], "stored run " + *row[0]), "stored run " + *row[0]);
+      std::vector<double> v;
+      bool inside = true;
+      for (const auto& f : spec_.free) {
+        const double x = engine::get_parameter(spec, f.key);
+        if (x < f.lower || x > f.upper) inside = false;
+        v.push_back(x);
+      }
+      if (inside) candidates.insert(v);
+    } catch (const std::exception&) {
+      // A run stored by another engine version's spec format: not reusable.
+    }
+  }
+  std::vector<Evaluation> out;
+  for (const auto& v : candidates) {
+    bool complete = true;
+    std::vector<std::pair<int, std::pair<std::uint64_t, std::string>>> keys;
+    for (int t : targets)
+      for (auto seed : seeds) {
+        const auto key = run_key(spec_for(design_, spec_, spec_.targets[static_cast<std::size_t>(t)], v, seed));
+        if (!done.count(key)) complete = false;
+        keys.push_back({t, {seed, key}});
+      }
+    if (!complete) continue;
+    Evaluation e;
+    e.values = v;
+    e.origin = "stored";
+    for (const auto& [t, sk] : keys) e.runs.push_back(load(t, sk.first, sk.second));
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+}  // namespace triaxcal::study::calibration
