@@ -320,16 +320,79 @@ class Loop {
     const double s = std::max(r_.replicate_scatter, 0.0);
     // Near-equivalent: excess misfit over the best within the replicate
     // scatter (without replicates, within 10 % of the best).
-    v.threshold = r_.replicate_scatter >= 0.0 ? std::sqrt(r_.best_misfit * r_.best_misfit + s * s) : 1.1 * r_.best_misfit;
-    std::mt19937_64 rng(0x7a11e1);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    // The surrogate's own minimum is the reference (the best verified misfit
+    // is the luckiest of noisy evaluations); near-equivalent sets are those
+    // whose predicted misfit exceeds it by less than the replicate scatter
+    // (in quadrature), or by 10 % of the best without replicates.
+    const auto best = to_coded(spec_.free, r_.best);
+    const double floor = std::min(r_.best_misfit, sur.misfit(best));
+    const Minimum sm = minimise_multistart([&](const std::vector<double>& x) { return sur.misfit(x); },
+                                           std::vector<double>(static_cast<std::size_t>(k_), -1.0),
+                                           std::vector<double>(static_cast<std::size_t>(k_), 1.0),
+                                           {to_coded(spec_.free, r_.best)});
+    const double reference = std::min(floor, sm.value);
+    const double excess = r_.replicate_scatter >= 0.0 ? s : 0.1 * r_.best_misfit;
+    // And by the surrogate's own error where it matters: the RMS difference
+    // between predicted and verified misfit at the 5 verified points
+    // nearest the best (a difference the evidence cannot resolve either).
+    std::vector<std::pair<double, double>> near;  // (distance, error)
+    for (const auto& e : r_.history)
+      if (std::isfinite(e.misfit)) {
+        const auto x = to_coded(spec_.free, e.values);
+        near.push_back({coded_distance(x, best), sur.misfit(x) - e.misfit});
+      }
+    std::sort(near.begin(), near.end());
+    double err2 = 0.0;
+    const std::size_t n_near = std::min<std::size_t>(5, near.size());
+    for (std::size_t i = 0; i < n_near; ++i) err2 += near[i].second * near[i].second;
+    if (n_near > 0) err2 /= static_cast<double>(n_near);
+    v.surrogate_error = std::sqrt(err2);
+    v.threshold = std::sqrt(reference * reference + excess * excess + err2);
+    // Each parameter's range in the valley from its profile: the surrogate
+    // misfit minimised over the other parameters with this one held at each
+    // of 41 values across its bounds (a narrow valley that random sampling
+    // of the whole box would miss is followed exactly).
+    const auto f = [&](const std::vector<double>& x) { return sur.misfit(x); };
+    std::vector<double> lo_c(best), hi_c(best);
     std::vector<std::vector<double>> inside;
-    for (int i = 0; i < 40000; ++i) {
-      std::vector<double> x(static_cast<std::size_t>(k_));
-      for (auto& c : x) c = u(rng);
-      if (sur.misfit(x) <= v.threshold) inside.push_back(std::move(x));
+    for (int j = 0; j < k_; ++j) {
+      for (int g = 0; g <= 40; ++g) {
+        const double t = -1.0 + 2.0 * g / 40.0;
+        std::vector<double> x = best;
+        x[static_cast<std::size_t>(j)] = t;
+        double value = f(x);
+        if (k_ > 1) {
+          std::vector<double> rest, lower, upper;
+          for (int i = 0; i < k_; ++i)
+            if (i != j) rest.push_back(best[static_cast<std::size_t>(i)]), lower.push_back(-1.0), upper.push_back(1.0);
+          const auto full = [&](const std::vector<double>& y) {
+            std::vector<double> z(static_cast<std::size_t>(k_));
+            for (int i = 0, m = 0; i < k_; ++i) z[static_cast<std::size_t>(i)] = i == j ? t : y[static_cast<std::size_t>(m++)];
+            return z;
+          };
+          const Minimum m = minimise_multistart([&](const std::vector<double>& y) { return f(full(y)); }, lower, upper,
+                                                {rest}, 0, 300);
+          if (m.value < value) value = m.value, x = full(m.x);
+        }
+        if (value <= v.threshold) {
+          lo_c[static_cast<std::size_t>(j)] = std::min(lo_c[static_cast<std::size_t>(j)], t);
+          hi_c[static_cast<std::size_t>(j)] = std::max(hi_c[static_cast<std::size_t>(j)], t);
+          inside.push_back(x);
+        }
+      }
     }
-    inside.push_back(to_coded(spec_.free, r_.best));
+    // Samples of the valley for its correlations and figure: uniform in the
+    // box the profiles span, kept where the misfit is within the threshold.
+    std::mt19937_64 rng(0x7a11e1);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int i = 0; i < 20000; ++i) {
+      std::vector<double> x(static_cast<std::size_t>(k_));
+      for (int j = 0; j < k_; ++j) {
+        const auto jj = static_cast<std::size_t>(j);
+        x[jj] = lo_c[jj] + u(rng) * (hi_c[jj] - lo_c[jj]);
+      }
+      if (f(x) <= v.threshold) inside.push_back(std::move(x));
+    }
     v.samples = static_cast<int>(inside.size());
     v.lower.assign(static_cast<std::size_t>(k_), std::numeric_limits<double>::infinity());
     v.upper.assign(static_cast<std::size_t>(k_), -std::numeric_limits<double>::infinity());

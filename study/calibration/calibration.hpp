@@ -188,6 +188,7 @@ class Evaluator {
 // with the replicate scatter) of the best.
 struct Valley {
   double threshold = 0.0;
+  double surrogate_error = 0.0;             // RMS predicted - verified misfit near the best
   int samples = 0;                          // surrogate points inside
   std::vector<double> lower, upper;         // per free parameter (key units)
   std::vector<std::vector<double>> correlation;  // of the coded values inside

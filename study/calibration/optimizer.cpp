@@ -60,8 +60,17 @@ Minimum minimise_multistart(const CodedFunction& f, const std::vector<double>& l
                             const std::vector<std::vector<double>>& starts, int max_global, int max_local) {
   std::vector<double> centre(lower.size());
   for (std::size_t i = 0; i < centre.size(); ++i) centre[i] = 0.5 * (lower[i] + upper[i]);
-  Minimum best = run(nlopt::GN_DIRECT_L, f, centre, max_global, 0.0, 1e-4, lower, upper);
-  std::vector<std::vector<double>> from{best.x};
+  // max_global = 0: local searches only (NLopt reads maxeval 0 as no limit).
+  Minimum best;
+  std::vector<std::vector<double>> from;
+  if (max_global > 0) {
+    best = run(nlopt::GN_DIRECT_L, f, centre, max_global, 0.0, 1e-4, lower, upper);
+    from.push_back(best.x);
+  } else {
+    best.x = centre;
+    best.value = f(centre);
+    if (!std::isfinite(best.value)) best.value = 1e30;
+  }
   from.insert(from.end(), starts.begin(), starts.end());
   std::string notes = best.note;
   for (const auto& s : from) {
@@ -69,7 +78,7 @@ Minimum minimise_multistart(const CodedFunction& f, const std::vector<double>& l
     if (!m.note.empty()) notes += (notes.empty() ? "" : "; ") + m.note;
     if (m.value < best.value) best = m;
   }
-  best.algorithm = "DIRECT-L then BOBYQA from " + std::to_string(from.size()) + " starts";
+  best.algorithm = (max_global > 0 ? "DIRECT-L then BOBYQA from " : "BOBYQA from ") + std::to_string(from.size()) + " starts";
   best.note = notes;
   return best;
 }

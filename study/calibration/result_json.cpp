@@ -99,6 +99,7 @@ std::string result_json(const CalibrationSpec& spec, const CalibrationResult& r)
   }
   j["free"] = free;
   j["valley"] = {{"threshold", number(r.valley.threshold)},
+                 {"surrogate_error", number(r.valley.surrogate_error)},
                  {"samples", r.valley.samples},
                  {"correlation", r.valley.correlation},
                  {"combinations", r.valley.combinations},
