@@ -4,6 +4,14 @@
 // limit, tangential spring and damping, rolling moment. Particle-particle
 // and particle-wall contacts use the same law; a wall is a body with
 // infinite radius and mass that does not rotate.
+//
+// Two optional additions to the normal force, both off by default and both
+// for particle-particle contacts only (walls neither glue nor crush):
+// adhesion (material.cohesion_kPa) and a crushing cap on the Hertz spring
+// (material.crushing_strength_MPa). Off, they change no bit of the result.
+#include <algorithm>
+#include <limits>
+
 #include "engine/contact/hertz_mindlin.hpp"
 #include "engine/contact/rolling_resistance.hpp"
 #include "engine/core/vec3.hpp"
@@ -30,6 +38,13 @@ struct ContactCoefficients {
   // RollingStiffness::ai2011, (0, 1) for RollingStiffness::liggghts.
   double rolling_ai_weight = 1.0;
   double rolling_liggghts_weight = 0.0;
+  // Adhesion F_a = c pi R*² (adhesion_force), stored as c pi [Pa] with c
+  // the cohesion; 0 = no adhesion (always 0 against a wall).
+  double adhesion_per_r2 = 0.0;
+  // Crushing cap F_c = sigma_c 4 R*² on the Hertz spring force
+  // (crushing_force), stored as 4 sigma_c [Pa]; +infinity = no cap
+  // (always against a wall).
+  double crushing_per_r2 = std::numeric_limits<double>::infinity();
 };
 
 // Per-contact state kept across steps and neighbour-list rebuilds.
@@ -55,9 +70,32 @@ struct ContactResult {
   Vec3 force;             // on i; -force on j [N]
   Vec3 torque_i;          // [N m]
   Vec3 torque_j;          // [N m]
-  double normal_force;    // kn dn - gn vn [N]
-  double normal_stiffness;  // kn [N/m], for servo gains
+  double normal_force;    // net: min(kn dn, F_c) - gn vn - F_a [N]
+  double normal_stiffness;  // kn [N/m], for servo gains (the cap leaves it as is)
 };
+
+// Adhesion (inter-particle cohesion c): while two particles overlap, an
+// attractive normal force F_a = c pi R*² acts, c pi R*² being the cohesion
+// times the area of a disc of the effective radius. It is subtracted from
+// the repulsive force but the Coulomb and rolling limits use the repulsive
+// part, |Ft| <= mu |Fn + F_a|: a Mohr-Coulomb contact with the intercept
+// mu F_a, which gives the specimen an apparent cohesion. Zero at dn <= 0
+// (no force beyond contact). `adhesion_per_r2` is c pi.
+inline double adhesion_force(double adhesion_per_r2, double r_eff, double overlap) {
+  return overlap > 0.0 ? adhesion_per_r2 * (r_eff * r_eff) : 0.0;
+}
+
+// Crushing of grains or asperities as a cap on the elastic normal force:
+// kn dn <= F_c = sigma_c 4 R*² = sigma_c d*² with d* = 2 R* (the tensile
+// strength scaling F ~ sigma d² of Jaeger 1967). The Hertz force
+// 4/3 E* sqrt(R*) dn^(3/2) reaches it at dn_c = (F_c / (4/3 E* sqrt(R*)))^(2/3).
+// The cap is reversible: no plastic overlap is kept, so unloading follows
+// the same curve as loading. That is adequate for monotonic triaxial
+// loading, not for cyclic loading or unloading paths. `crushing_per_r2` is
+// 4 sigma_c (+infinity: no cap, and min(x, +inf) == x bitwise).
+inline double crushing_force(double crushing_per_r2, double r_eff) {
+  return crushing_per_r2 * (r_eff * r_eff);
+}
 
 // Rotates a history vector into the plane normal to n, keeping its length
 // (the contact plane turns with the particles; LIGGGHTS rotates likewise).
@@ -70,43 +108,67 @@ inline Vec3 rotate_into_plane(const Vec3& v, const Vec3& n) {
   return p;
 }
 
+// Energy stored in the normal direction of one contact (for the energy
+// budget): the work of the capped spring, 8/15 E* sqrt(R*) dn^(5/2) up to
+// the crushing overlap dn_c and F_c (dn - dn_c) beyond (the cap is
+// reversible, so this is a potential), minus the work of adhesion, F_a dn.
+// Without cap and adhesion it is hertz::elastic_energy exactly.
+inline double normal_energy(const ContactCoefficients& c, double r_eff, double overlap) {
+  const double f_c = crushing_force(c.crushing_per_r2, r_eff);
+  const double kn = hertz::normal_stiffness(c.e_star, hertz::contact_root(r_eff, overlap));
+  double spring = 0.0;
+  if (kn * overlap <= f_c) {
+    spring = hertz::elastic_energy(c.e_star, r_eff, overlap);
+  } else {
+    const double dn_c = std::pow(f_c / ((4.0 / 3.0) * c.e_star * std::sqrt(r_eff)), 2.0 / 3.0);
+    spring = hertz::elastic_energy(c.e_star, r_eff, dn_c) + f_c * (overlap - dn_c);
+  }
+  return spring - adhesion_force(c.adhesion_per_r2, r_eff, overlap) * overlap;
+}
+
 [[gnu::always_inline]] inline ContactResult compute_contact(const ContactCoefficients& c, const ContactInput& in,
                                      ContactHistory& history, double dt) {
   const Vec3& n = in.normal;
   const double root = hertz::contact_root(in.r_eff, in.overlap);
 
-  // 1. Normal: Hertz spring plus restitution damping, Fn = kn dn - gn vn.
+  // 1. Normal: Hertz spring, capped at the crushing force F_c, plus
+  // restitution damping, Fn_rep = min(kn dn, F_c) - gn vn; then adhesion,
+  // Fn = Fn_rep - F_a. Without a cap (F_c = +inf) and without adhesion
+  // (F_a = 0) this is Fn = kn dn - gn vn bit for bit.
   const double kn = hertz::normal_stiffness(c.e_star, root);
   const double sn = hertz::normal_modulus_sn(c.e_star, root);
   const double gn = hertz::damping_coefficient(c.beta, sn, in.m_eff);
   const double vn = dot(in.velocity, n);
-  const double fn = kn * in.overlap - gn * vn;
+  const double f_spring = std::min(kn * in.overlap, crushing_force(c.crushing_per_r2, in.r_eff));
+  const double fn_rep = f_spring - gn * vn;
+  const double fn = fn_rep - adhesion_force(c.adhesion_per_r2, in.r_eff, in.overlap);
 
   // 2. Relative velocity of the contact points, tangential part.
   const Vec3 spin = in.branch_i * in.omega_i + in.branch_j * in.omega_j;
   const Vec3 vc = in.velocity - cross(spin, n);
   const Vec3 vt = vc - dot(vc, n) * n;
 
-  // 3. Tangential spring with history (Mindlin), damping, Coulomb cap.
+  // 3. Tangential spring with history (Mindlin), damping, Coulomb cap
+  // mu |Fn_rep| = mu |Fn + F_a| (adhesion does not lower it; adhesion_force).
   const double kt = hertz::tangential_stiffness(c.g_star, root);
   const double gt = hertz::damping_coefficient(c.beta, kt, in.m_eff);
   history.shear = rotate_into_plane(history.shear, n) + dt * vt;
   Vec3 ft = -kt * history.shear - gt * vt;
-  const double coulomb = c.friction * std::abs(fn);
+  const double coulomb = c.friction * std::abs(fn_rep);
   const double ft_mag = norm(ft);
   if (ft_mag > coulomb) {
     // Sliding: the force sits on the Coulomb limit and the spring is
-    // rescaled so that kt |ut| = mu |Fn| (DESIGN.md section 3).
+    // rescaled so that kt |ut| = mu |Fn_rep| (DESIGN.md section 3).
     ft *= (ft_mag > 0.0 ? coulomb / ft_mag : 0.0);
     const double s_mag = norm(history.shear);
     if (s_mag > 0.0) history.shear *= coulomb / (kt * s_mag);
   }
 
-  // 4. Rolling moment on i.
+  // 4. Rolling moment on i, capped at mu_r R* |Fn_rep|.
   Vec3 roll;
   if (c.rolling != RollingModel::none) {
     const Vec3 wr = rolling::rolling_rate(in.omega_i, in.omega_j, n);
-    const double limit = rolling::limit_moment(c.rolling_friction, in.r_eff, fn);
+    const double limit = rolling::limit_moment(c.rolling_friction, in.r_eff, fn_rep);
     if (c.rolling == RollingModel::epsd2) {
       const double kr = rolling::weighted_epsd2_stiffness(kn, kt, c.rolling_friction, in.r_eff,
                                                           c.rolling_ai_weight, c.rolling_liggghts_weight);

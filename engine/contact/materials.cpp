@@ -1,6 +1,8 @@
 #include "engine/contact/materials.hpp"
 
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <string>
 
 #include "engine/core/errors.hpp"
@@ -18,6 +20,8 @@ ParticleMaterial ParticleMaterial::from_table_defaults() {
   m.rolling_stiffness = rolling_stiffness_from_name(parameter("material.rolling_stiffness").default_choice());
   m.restitution = default_of("material.restitution");
   m.density = default_of("material.density_kg_m3");
+  m.cohesion = default_of("material.cohesion_kPa") * 1.0e3;
+  m.crushing_strength = default_of("material.crushing_strength_MPa") * 1.0e6;
   return m;
 }
 
@@ -35,6 +39,10 @@ void validate(const ParticleMaterial& m) {
   require(m.rolling_friction >= 0.0, "material.rolling_friction must not be negative");
   require(m.restitution > 0.0 && m.restitution <= 1.0, "material.restitution must be in (0, 1]");
   require(m.density > 0.0 && std::isfinite(m.density), "material.density must be positive");
+  require(m.cohesion >= 0.0 && std::isfinite(m.cohesion),
+          "material.cohesion_kPa must be a finite number, not negative (0 = no adhesion)");
+  require(m.crushing_strength >= 0.0 && std::isfinite(m.crushing_strength),
+          "material.crushing_strength_MPa must be a finite number, not negative (0 = no crushing)");
 }
 
 void validate(const WallMaterial& m) {
@@ -91,9 +99,16 @@ ContactCoefficients particle_pair_coefficients(const ParticleMaterial& m) {
   c.rolling_friction = m.rolling_friction;
   c.rolling = m.rolling_friction > 0.0 ? m.rolling_model : RollingModel::none;
   set_rolling_stiffness(c, m.rolling_stiffness);
+  // Adhesion F_a = c pi R*² and crushing cap F_c = sigma_c 4 R*², kept as
+  // the factors of R*² (contact_law.hpp); a zero strength means no cap.
+  c.adhesion_per_r2 = m.cohesion * std::numbers::pi;
+  c.crushing_per_r2 = m.crushing_strength > 0.0 ? 4.0 * m.crushing_strength
+                                                : std::numeric_limits<double>::infinity();
   return c;
 }
 
+// Walls keep the defaults adhesion_per_r2 = 0 and crushing_per_r2 = +inf:
+// platens and membrane neither glue to the grains nor crush them.
 ContactCoefficients particle_wall_coefficients(const ParticleMaterial& m, const WallMaterial& w) {
   validate(m);
   validate(w);

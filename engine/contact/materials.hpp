@@ -16,6 +16,9 @@ struct ParticleMaterial {
   RollingStiffness rolling_stiffness = RollingStiffness::ai2011;  // epsd2 only
   double restitution = 0.5;
   double density = 2650.0;        // [kg/m³]
+  // Candidates of missing physics, both off by default (contact_law.hpp):
+  double cohesion = 0.0;           // inter-particle adhesion c [Pa]; F_a = c pi R*²
+  double crushing_strength = 0.0;  // sigma_c [Pa], caps kn dn at sigma_c 4 R*²; 0 = no cap
 
   // Defaults of the parameter table (material.*), converted to SI.
   static ParticleMaterial from_table_defaults();

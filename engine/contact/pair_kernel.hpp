@@ -7,6 +7,7 @@
 // reference (tests/engine/contact/pair_kernel.test.cpp checks this). Pairs
 // not in contact go through the same arithmetic with zero overlap, which
 // makes every stiffness and force zero, and their history is released.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -45,6 +46,9 @@ void pair_kernel(const ContactCoefficients& c, const PairKernelParticles& p,
   const double e_star = c.e_star, g_star = c.g_star, beta = c.beta;
   const double mu = c.friction, mu_r = c.rolling_friction;
   const double w_ai = c.rolling_ai_weight, w_liggghts = c.rolling_liggghts_weight;
+  // Adhesion and crushing coefficients of the pair type (c pi and
+  // 4 sigma_c); off, they are 0 and +infinity and change no bit.
+  const double adhesion_per_r2 = c.adhesion_per_r2, crushing_per_r2 = c.crushing_per_r2;
 #pragma omp simd
   for (std::size_t k = k_begin; k < k_end; ++k) {
     const std::uint32_t i = first[k], j = second[k];
@@ -61,13 +65,16 @@ void pair_kernel(const ContactCoefficients& c, const PairKernelParticles& p,
     const double m_eff = hertz::effective_mass_from_inverse(p.inv_mass[i], p.inv_mass[j]);
     const double root = hertz::contact_root(r_eff, overlap);
 
-    // 1. Normal force.
+    // 1. Normal force: Fn_rep = min(kn dn, F_c) - gn vn, Fn = Fn_rep - F_a
+    // (F_a is 0 at zero overlap, so pairs not in contact stay at zero).
     const double kn = hertz::normal_stiffness(e_star, root);
     const double sn = hertz::normal_modulus_sn(e_star, root);
     const double gn = hertz::damping_coefficient(beta, sn, m_eff);
     const double vrx = p.vx[i] - p.vx[j], vry = p.vy[i] - p.vy[j], vrz = p.vz[i] - p.vz[j];
     const double vn = vrx * nx + vry * ny + vrz * nz;
-    const double fn = kn * overlap - gn * vn;
+    const double f_spring = std::min(kn * overlap, crushing_force(crushing_per_r2, r_eff));
+    const double fn_rep = f_spring - gn * vn;
+    const double fn = fn_rep - adhesion_force(adhesion_per_r2, r_eff, overlap);
 
     // 2. Tangential velocity of the contact points.
     const double spx = ri * p.wx[i] + rj * p.wx[j];
@@ -93,7 +100,7 @@ void pair_kernel(const ContactCoefficients& c, const PairKernelParticles& p,
       sz = pz * scale + dt * vtz;
     }
     double ftx = -kt * sx - gt * vtx, fty = -kt * sy - gt * vty, ftz = -kt * sz - gt * vtz;
-    const double coulomb = mu * std::abs(fn);
+    const double coulomb = mu * std::abs(fn_rep);
     const double ft_mag = std::sqrt(ftx * ftx + fty * fty + ftz * ftz);
     const bool sliding = ft_mag > coulomb;
     const double ft_scale = sliding ? coulomb / ft_mag : 1.0;
@@ -110,7 +117,7 @@ void pair_kernel(const ContactCoefficients& c, const PairKernelParticles& p,
       const double wrx0 = p.wx[i] - p.wx[j], wry0 = p.wy[i] - p.wy[j], wrz0 = p.wz[i] - p.wz[j];
       const double wn = wrx0 * nx + wry0 * ny + wrz0 * nz;
       const double wrx = wrx0 - wn * nx, wry = wry0 - wn * ny, wrz = wrz0 - wn * nz;
-      const double limit = rolling::limit_moment(mu_r, r_eff, fn);
+      const double limit = rolling::limit_moment(mu_r, r_eff, fn_rep);
       if constexpr (Rolling == RollingModel::epsd2) {
         const double kr = rolling::weighted_epsd2_stiffness(kn, kt, mu_r, r_eff, w_ai, w_liggghts);
         double ax = h.mx[k], ay = h.my[k], az = h.mz[k];

@@ -39,6 +39,12 @@ constexpr std::array kTable = {
     "normal coefficient of restitution e; sets the viscous damping of a contact"},
   ParameterInfo{"material.density_kg_m3", K::real, "kg/m^3", 2650.0, 100.0, 20000.0,
     "particle density (Gs 2.65 for quartz sand)"},
+  ParameterInfo{"material.cohesion_kPa", K::real, "kPa", 0.0, 0.0, 10000.0,
+    "inter-particle adhesion c: overlapping particles attract with F_a = c pi R*^2 "
+    "(Coulomb limit mu (Fn + F_a)); walls none; 0 = off"},
+  ParameterInfo{"material.crushing_strength_MPa", K::real, "MPa", 0.0, 0.0, 100000.0,
+    "grain crushing strength sigma_c: the Hertz force between particles is capped at "
+    "sigma_c 4 R*^2 (reversible); walls none; 0 = off"},
   // --- specimen ----------------------------------------------------------
   ParameterInfo{"specimen.shape", K::choice, "", 0.0, 0.0, 1.0,
     "specimen shape: cylinder (triaxial cell) or box (cuboid, for peer-engine comparisons)",

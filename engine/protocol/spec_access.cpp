@@ -79,6 +79,8 @@ constexpr std::array kNumericFields = {
     field<&S::material, &M::rolling_friction>("material.rolling_friction"),
     field<&S::material, &M::restitution>("material.restitution"),
     field<&S::material, &M::density>("material.density_kg_m3"),
+    field<&S::material, &M::cohesion>("material.cohesion_kPa"),
+    field<&S::material, &M::crushing_strength>("material.crushing_strength_MPa"),
     field<&S::diameter>("specimen.diameter_mm"),
     field<&S::height>("specimen.height_mm"),
     field<&S::particle_count>("specimen.particle_count"),

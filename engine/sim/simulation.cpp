@@ -298,7 +298,7 @@ EnergyBudget Simulation::energy() const {
       if (overlap <= 0.0) continue;
       const double r_eff = hertz::effective_radius(p.radius[i], p.radius[j]);
       const double kt = hertz::tangential_stiffness(c.g_star, hertz::contact_root(r_eff, overlap));
-      e.elastic += hertz::elastic_energy(c.e_star, r_eff, overlap) +
+      e.elastic += normal_energy(c, r_eff, overlap) +
                    0.5 * kt * dot(neighbors_.history(k).shear, neighbors_.history(k).shear);
     }
   for (const auto& entry : wall_contacts_.entries()) {

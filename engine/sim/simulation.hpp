@@ -39,7 +39,7 @@ struct WallServo {
 
 struct EnergyBudget {
   double kinetic = 0.0;        // translational + rotational [J]
-  double elastic = 0.0;        // Hertz normal + tangential springs [J]
+  double elastic = 0.0;        // normal (Hertz, crushing cap, adhesion) + tangential springs [J]
   double gravitational = 0.0;  // m g·(-x) relative to the origin [J]
   [[nodiscard]] double total() const { return kinetic + elastic + gravitational; }
 };

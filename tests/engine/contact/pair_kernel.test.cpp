@@ -20,7 +20,14 @@ struct Cloud {
   }
 };
 
-void check_kernel_matches_reference(RollingModel model, RollingStiffness stiffness = RollingStiffness::ai2011) {
+// Optional contact-law additions (contact_law.hpp), off unless set.
+struct Extras {
+  double cohesion = 0.0;           // [Pa]
+  double crushing_strength = 0.0;  // [Pa], 0 = no cap
+};
+
+void check_kernel_matches_reference(RollingModel model, RollingStiffness stiffness = RollingStiffness::ai2011,
+                                    Extras extras = {}) {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const std::size_t pairs = 200;
@@ -50,7 +57,10 @@ void check_kernel_matches_reference(RollingModel model, RollingStiffness stiffne
   m.rolling_model = model;
   m.rolling_stiffness = stiffness;
   m.restitution = 0.4;
+  m.cohesion = extras.cohesion;
+  m.crushing_strength = extras.crushing_strength;
   const ContactCoefficients coeff = particle_pair_coefficients(m);
+  int capped = 0, attractive = 0;  // contacts where each addition decided the force
 
   std::vector<double> h[6], f[9];
   for (auto& v : h) v.assign(pairs, 0.0);
@@ -76,6 +86,9 @@ void check_kernel_matches_reference(RollingModel model, RollingStiffness stiffne
                         {c.wx[i], c.wy[i], c.wz[i]}, {c.wx[j], c.wy[j], c.wz[j]}};
         const ContactResult r = compute_contact(coeff, in, ref_hist[k], dt);
         fr = r.force; ti = r.torque_i; tj = r.torque_j;
+        const double spring = hertz::normal_stiffness(coeff.e_star, hertz::contact_root(in.r_eff, in.overlap)) * in.overlap;
+        capped += spring > crushing_force(coeff.crushing_per_r2, in.r_eff);
+        attractive += r.normal_force < 0.0 && adhesion_force(coeff.adhesion_per_r2, in.r_eff, in.overlap) > 0.0;
       } else {
         ref_hist[k] = {};
       }
@@ -92,6 +105,10 @@ void check_kernel_matches_reference(RollingModel model, RollingStiffness stiffne
       c.x[i] += dt * c.vx[i] * 20; c.y[i] += dt * c.vy[i] * 20; c.z[i] += dt * c.vz[i] * 20;
     }
   }
+  // The comparison covered contacts where the additions mattered.
+  INFO("capped " << capped << ", net attractive " << attractive);
+  CHECK((extras.crushing_strength > 0.0) == (capped > 100));
+  CHECK((extras.cohesion > 0.0) == (attractive > 100));
 }
 
 }  // namespace
@@ -103,4 +120,15 @@ TEST_CASE("pair kernel equals the scalar contact law bitwise", "[contact]") {
     check_kernel_matches_reference(RollingModel::epsd2, RollingStiffness::liggghts);
   }
   SECTION("cdt") { check_kernel_matches_reference(RollingModel::cdt); }
+  // Cohesion 20 kPa gives F_a of about a third of the typical contact
+  // force here; crushing at 0.03 MPa caps about half of the contacts.
+  const Extras cohesion{20.0e3, 0.0}, crushing{0.0, 0.03e6}, both{20.0e3, 0.03e6};
+  SECTION("cohesion, no rolling resistance") { check_kernel_matches_reference(RollingModel::none, RollingStiffness::ai2011, cohesion); }
+  SECTION("cohesion, epsd2") { check_kernel_matches_reference(RollingModel::epsd2, RollingStiffness::ai2011, cohesion); }
+  SECTION("crushing, no rolling resistance") { check_kernel_matches_reference(RollingModel::none, RollingStiffness::ai2011, crushing); }
+  SECTION("crushing, epsd2") { check_kernel_matches_reference(RollingModel::epsd2, RollingStiffness::ai2011, crushing); }
+  SECTION("cohesion and crushing, epsd2, LIGGGHTS stiffness") {
+    check_kernel_matches_reference(RollingModel::epsd2, RollingStiffness::liggghts, both);
+  }
+  SECTION("cohesion and crushing, cdt") { check_kernel_matches_reference(RollingModel::cdt, RollingStiffness::ai2011, both); }
 }
