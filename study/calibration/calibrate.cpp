@@ -201,9 +201,15 @@ class Loop {
       double nearest = std::numeric_limits<double>::infinity();
       for (const auto& t : taken) nearest = std::min(nearest, coded_distance(candidate, t));
       if (nearest < 0.1 * radius) {
-        // The surrogate's answer is (nearly) verified already: explore the
-        // trust region instead (its point farthest from the others), so
-        // that the next fit learns something.
+        // The surrogate's answer is (nearly) verified already: the search
+        // has closed in, so halve the trust region and explore it (its point
+        // farthest from the others), so that the next fit learns the shape
+        // of the valley where the answer is.
+        radius *= 0.5;
+        for (int i = 0; i < k_; ++i) {
+          lower[static_cast<std::size_t>(i)] = std::max(-1.0, best[static_cast<std::size_t>(i)] - radius);
+          upper[static_cast<std::size_t>(i)] = std::min(1.0, best[static_cast<std::size_t>(i)] + radius);
+        }
         std::uniform_real_distribution<double> u(0.0, 1.0);
         std::vector<std::vector<double>> cand(200, best);
         for (auto& c : cand)
@@ -219,8 +225,12 @@ class Loop {
       log(fmt::format("      surrogate predicted {:.4f}, DEM gave {:.4f}; trust radius {:.3f}", predicted, got, radius));
       const double promised = predicted_at_best - predicted;
       const double achieved = before - got;
-      if (std::isfinite(got) && promised > 0.0 && achieved >= 0.5 * promised && got < before) radius = std::min(1.0, 2.0 * radius);
-      else if (!(std::isfinite(got) && got < before)) radius *= 0.5;
+      if (origin == "surrogate") {
+        if (std::isfinite(got) && promised > 0.0 && achieved >= 0.5 * promised && got < before)
+          radius = std::min(1.0, 2.0 * radius);
+        else if (!(std::isfinite(got) && got < before))
+          radius *= 0.5;
+      }
       if (std::isfinite(got) && got < before * (1.0 - spec_.tolerance)) stall = 0;
       else ++stall;
       if (stall >= spec_.patience) {
