@@ -1,0 +1,515 @@
+// The calibration report (issue 6): everything comes from the database, the
+// calibration artifact (study/calibration/result_json.cpp writes its schema)
+// and the stored curves of the verification runs it names, so the report of
+// a calibration can be regenerated without its design file or recordings.
+#include "reports/calibration_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fmt/core.h>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "reports/plotter.hpp"
+#include "reports/tables.hpp"
+#include "study/run_outcome.hpp"
+
+namespace triaxcal::reports {
+namespace fs = std::filesystem;
+namespace {
+using nlohmann::json;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string stored_artifact(const results_db::ResultsDb& db, const std::string& study) {
+  const auto text = db.find_artifact(study, "calibration", "result");
+  if (!text)
+    throw std::runtime_error(fmt::format("{}: study '{}' has no calibration stored (artifact calibration/result); "
+                                         "`triaxcal calibrate` stores it",
+                                         db.path(), study));
+  return *text;
+}
+
+json parse_artifact(const std::string& text, const std::string& study) {
+  try {
+    json j = json::parse(text);
+    if (!j.is_object()) throw std::runtime_error("not a JSON object");
+    return j;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("study '{}': the stored calibration is not readable: {}", study, e.what()));
+  }
+}
+
+// Readers that take the artifact's nulls (NaN, absent values) as NaN or empty.
+double num(const json& j) { return j.is_number() ? j.get<double>() : kNaN; }
+double num(const json& j, const char* key) {
+  const auto it = j.find(key);
+  return it == j.end() ? kNaN : num(*it);
+}
+std::string text(const json& j, const char* key) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+int integer(const json& j, const char* key) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_number() ? it->get<int>() : 0;
+}
+bool flag(const json& j, const char* key) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_boolean() && it->get<bool>();
+}
+const json& member(const json& j, const char* key) {
+  static const json null;
+  if (!j.is_object()) return null;
+  const auto it = j.find(key);
+  return it == j.end() ? null : *it;
+}
+std::vector<double> numbers(const json& j) {
+  std::vector<double> out;
+  if (j.is_array())
+    for (const auto& e : j) out.push_back(num(e));
+  return out;
+}
+std::vector<std::string> strings(const json& j) {
+  std::vector<std::string> out;
+  if (j.is_array())
+    for (const auto& e : j)
+      if (e.is_string()) out.push_back(e.get<std::string>());
+  return out;
+}
+
+std::string yes_no(const json& j) { return j.is_boolean() ? (j.get<bool>() ? "yes" : "no") : "n/a"; }
+std::string kpa(double p) { return fmt::format("{:g}", p); }
+
+struct FreeParam {
+  std::string key;
+  double lower = kNaN, upper = kNaN, best = kNaN;
+  bool log_scale = false;
+};
+
+std::vector<FreeParam> free_parameters(const json& j) {
+  std::vector<FreeParam> out;
+  const json& params = member(j, "parameters");
+  for (const auto& f : member(j, "free")) {
+    FreeParam p{text(f, "key"), num(f, "lower"), num(f, "upper"), kNaN, flag(f, "log_scale")};
+    p.best = num(member(params, p.key.c_str()));
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+// Writes a table as CSV and LaTeX under tables/ and gives its Markdown with the links.
+struct TableWriter {
+  fs::path dir;
+  ReportResult& result;
+  std::string operator()(const Table& t) {
+    fs::create_directories(dir);
+    write_file_atomic((dir / (t.id + ".csv")).string(), to_csv(t));
+    write_file_atomic((dir / (t.id + ".tex")).string(), to_latex(t));
+    result.tables.push_back("tables/" + t.id + ".csv");
+    result.tables.push_back("tables/" + t.id + ".tex");
+    return "*" + t.caption + ".* Tables: [CSV](tables/" + t.id + ".csv), [LaTeX](tables/" + t.id + ".tex).\n\n" +
+           to_markdown(t) + "\n";
+  }
+};
+
+// The Plotter draws the SVG, then replays the last plot command into the
+// PNG, and a replot repeats only the last panel of a multiplot. So a
+// multiplot figure draws both files itself: its panels into the SVG (at a
+// size that suits them), then again into the PNG under the name the Plotter
+// checks (the SVG's temporary name with .png for .svg), and exits before the
+// Plotter's replot. Were the SVG's name of another form, the PNG goes to
+// /dev/null and the Plotter's replot still gives one (of the last panel).
+std::string multiplot_body(const std::string& panels, int width, int height) {
+  return fmt::format(
+      "calib_svg = GPVAL_OUTPUT\n"
+      "set terminal svg size {0},{1} enhanced font 'Sans,11' background '#ffffff'\n"
+      "set output calib_svg\n"
+      "{4}"
+      "unset output\n"
+      "calib_at = strstrt(calib_svg, '.svg.tmp-')\n"
+      "calib_png = calib_at > 0 ? calib_svg[1:calib_at-1] . '.png.tmp-' . calib_svg[calib_at+9:] : '/dev/null'\n"
+      "if (strstrt(GPVAL_TERMINALS, ' pngcairo ') > 0) {{ set terminal pngcairo size {2},{3} enhanced font 'Sans,10' "
+      "}} else {{ set terminal png size {2},{3} enhanced font 'Sans,10' }}\n"
+      "set output calib_png\n"
+      "{4}"
+      "unset output\n"
+      "if (calib_at > 0) exit\n",
+      width, height, width * 5 / 4, height * 5 / 4, panels);
+}
+
+// ---- Figures -----------------------------------------------------------------
+
+struct Figures {
+  Plotter plot;
+  ReportResult& result;
+  std::vector<Figure> drawn;
+  bool draw(const Figure& f, const std::string& data, const std::string& body) {
+    std::string why;
+    if (plot.draw(f.stem, data, body, why)) {
+      drawn.push_back(f);
+      result.figures.push_back("figures/" + f.stem + ".svg");
+      result.figures.push_back("figures/" + f.stem + ".png");
+      return true;
+    }
+    result.notes.push_back(f.stem + ": " + why);
+    return false;
+  }
+  void skip(const std::string& stem, const std::string& why) { result.notes.push_back(stem + ": " + why); }
+};
+
+std::string curve_rows(const std::vector<double>& eps_a, const std::vector<double>& q, const std::vector<double>& eps_v,
+                       double p) {
+  std::string out;
+  for (std::size_t i = 0; i < eps_a.size() && i < q.size(); ++i) {
+    const double v = i < eps_v.size() ? eps_v[i] : kNaN;
+    if (!std::isfinite(eps_a[i]) || !std::isfinite(q[i])) continue;
+    out += fmt::format("{:.8g} {:.8g} {}\n", eps_a[i], q[i] / p, std::isfinite(v) ? fmt::format("{:.8g}", v) : "NaN");
+  }
+  return out;
+}
+
+// calibration_curves_<p>: recorded (points) and simulated (a line per seed)
+// q/sigma3 (top panel) and eps_v (bottom panel) against eps_a.
+void draw_curves(Figures& figs, const results_db::ResultsDb& db, const json& test) {
+  const double p = num(test, "confining_pressure_kPa");
+  const std::string stem = "calibration_curves_" + pressure_slug(p);
+  if (!(p > 0.0)) return figs.skip(stem, "no confining pressure");
+  std::string data, q_plot, v_plot;
+  int block = 0;
+  const auto add = [&](const std::string& title, const std::string& style) {
+    const std::string sep = block ? ", " : "";
+    q_plot += fmt::format("{}@DATA@ index {} using ($1*100):2 {} title {}", sep, block, style, glabel(title));
+    v_plot += fmt::format("{}@DATA@ index {} using ($1*100):($3*100) {} title {}", sep, block, style, glabel(title));
+    ++block;
+  };
+  const json& rec = member(test, "recorded_curve");
+  if (rec.is_object()) {
+    const std::string rows = curve_rows(numbers(member(rec, "axial_strain")), numbers(member(rec, "deviator_stress_kPa")),
+                                        numbers(member(rec, "volumetric_strain")), p);
+    if (!rows.empty()) {
+      data += "# recorded\n" + rows + "\n\n";
+      add("recorded", "with points pt 7 ps 0.5 lc rgb '#000000'");
+    }
+  }
+  const bool had_recording = block > 0;
+  for (const auto& key : strings(member(test, "run_keys"))) {
+    const auto stored = db.curve(key);
+    if (!stored) continue;
+    engine::TestCurve c;
+    try {
+      c = study::curve_from_stored(*stored, p, "global");
+    } catch (const std::exception&) {
+      continue;
+    }
+    const auto run = db.find_run(key);
+    const std::string label = run ? fmt::format("simulated, seed {}", run->seed) : "simulated, run " + key.substr(0, 8);
+    const std::string rows = curve_rows(c.axial_strain, c.deviator_stress_kPa, c.volumetric_strain, p);
+    if (rows.empty()) continue;
+    data += "# " + label + "\n" + rows + "\n\n";
+    add(label, "with lines lw 2");
+  }
+  if (block == (had_recording ? 1 : 0)) return figs.skip(stem, "no stored curve of its verification runs");
+  const std::string common = "set grid\nset xlabel 'axial strain {/Symbol e}_a (%)'\n";
+  const std::string panels = "set multiplot layout 2,1\n" + common + "set key bottom right\n" +
+                             "set ylabel 'q/{/Symbol s}_3'\n" + fmt::format("set title '{:g} kPa'\n", p) + "plot " +
+                             q_plot + "\nunset title\nset key bottom left\n" +
+                             "set ylabel 'volumetric strain {/Symbol e}_v (%), contraction +'\nplot " + v_plot +
+                             "\nunset multiplot\n";
+  figs.draw({stem, fmt::format("Recorded (points) and simulated (lines, one per seed) q/sigma3 and volumetric strain "
+                               "against axial strain at {:g} kPa{}, at the calibrated parameters",
+                               p, flag(test, "held_out") ? " (held out of the fit)" : "")},
+            data, multiplot_body(panels, 640, 720));
+}
+
+// calibration_valley: the valley points of each pair of free parameters,
+// within the bounds, in a lower-triangle grid, the answer marked.
+void draw_valley(Figures& figs, const std::vector<FreeParam>& free, const json& valley) {
+  const std::string stem = "calibration_valley";
+  const int k = static_cast<int>(free.size());
+  if (k < 2) return figs.skip(stem, "fewer than two free parameters: the valley is the range in the parameter table");
+  std::string data;
+  int n = 0;
+  for (const auto& pt : member(valley, "points")) {
+    const auto v = numbers(pt);
+    if (static_cast<int>(v.size()) != k || !std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }))
+      continue;
+    for (int i = 0; i < k; ++i) data += fmt::format("{}{:.8g}", i ? " " : "", v[i]);
+    data += "\n";
+    ++n;
+  }
+  if (n == 0) return figs.skip(stem, "no valley points stored");
+  data += "\n\n";
+  for (int i = 0; i < k; ++i) data += fmt::format("{}{:.8g}", i ? " " : "", free[i].best);
+  data += "\n";
+  const auto axis = [](const char* a, const FreeParam& f) {
+    std::string s = fmt::format("set {}label {}\n", a, glabel(short_name(f.key)));
+    if (f.log_scale && f.lower > 0.0) s += fmt::format("set logscale {}\n", a);
+    else s += fmt::format("unset logscale {}\n", a);
+    if (std::isfinite(f.lower) && std::isfinite(f.upper) && f.upper > f.lower)
+      s += fmt::format("set {}range [{:.8g}:{:.8g}]\n", a, f.lower, f.upper);
+    return s;
+  };
+  const auto panel = [&](int i, int j, bool key) {
+    return axis("x", free[i]) + axis("y", free[j]) + (key ? "set key outside top center horizontal\n" : "unset key\n") +
+           fmt::format("plot @DATA@ index 0 using {0}:{1} with points pt 7 ps 0.4 lc rgb '#4060a0' title 'valley', "
+                       "@DATA@ index 1 using {0}:{1} with points pt 2 ps 2.5 lw 3 lc rgb '#c00000' title 'answer'\n",
+                       i + 1, j + 1);
+  };
+  const std::string caption = fmt::format(
+      "The valley of near-equivalent parameter sets: {} surrogate points whose predicted misfit is at most {}, "
+      "each pair of free parameters over its bounds; the cross is the calibrated answer",
+      n, fmt_num(num(valley, "threshold"), 3));
+  if (k == 2) {
+    figs.draw({stem, caption}, data, "set grid\n" + panel(0, 1, true));
+    return;
+  }
+  // Panel (i, j), i < j, in row j-1 and column i of a (k-1) x (k-1) grid.
+  const int g = k - 1;
+  std::string panels = "set multiplot\nset grid\n";
+  for (int j = 1; j < k; ++j)
+    for (int i = 0; i < j; ++i)
+      panels += fmt::format("set origin {:.6g},{:.6g}\nset size {:.6g},{:.6g}\n", static_cast<double>(i) / g,
+                            1.0 - static_cast<double>(j) / g, 1.0 / g, 1.0 / g) +
+                panel(i, j, i == 0 && j == 1);
+  panels += "unset multiplot\n";
+  const int side = std::min(1400, 340 * g);
+  figs.draw({stem, caption}, data, multiplot_body(panels, side, side));
+}
+
+// calibration_convergence: each evaluation's misfit by origin, the best so far.
+void draw_convergence(Figures& figs, const json& history) {
+  const std::string stem = "calibration_convergence";
+  std::vector<std::string> origins;
+  std::vector<std::string> blocks;
+  std::string best_rows;
+  double best = std::numeric_limits<double>::infinity();
+  bool positive = true;
+  int points = 0, number = 0, without = 0;
+  for (const auto& e : history) {
+    ++number;
+    const double m = num(e, "misfit");
+    if (!std::isfinite(m)) {
+      ++without;
+      continue;
+    }
+    const std::string origin = text(e, "origin").empty() ? "unknown" : text(e, "origin");
+    auto it = std::find(origins.begin(), origins.end(), origin);
+    if (it == origins.end()) {
+      origins.push_back(origin);
+      blocks.emplace_back();
+      it = origins.end() - 1;
+    }
+    blocks[static_cast<std::size_t>(it - origins.begin())] += fmt::format("{} {:.8g}\n", number, m);
+    best = std::min(best, m);
+    best_rows += fmt::format("{} {:.8g}\n", number, best);
+    if (!(m > 0.0)) positive = false;
+    ++points;
+  }
+  if (points == 0) return figs.skip(stem, "no evaluation with a misfit");
+  std::string data, cmd;
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    data += "# " + origins[b] + "\n" + blocks[b] + "\n\n";
+    cmd += fmt::format("@DATA@ index {} using 1:2 with points pt 7 ps 0.9 title {}, ", b, glabel(origins[b]));
+  }
+  data += "# best so far\n" + best_rows;
+  cmd += fmt::format("@DATA@ index {} using 1:2 with steps lw 2 lc rgb '#000000' title 'best so far'", blocks.size());
+  figs.draw({stem, std::string("Misfit of each evaluation, by origin") + (positive ? " (log scale)" : "") +
+                       ", and the best so far" +
+                       (without ? fmt::format(" ({} evaluation{} without a misfit, a run failed, not shown)", without,
+                                              without > 1 ? "s" : "")
+                                : "")},
+            data,
+            std::string("set grid\nset key top right\nset xlabel 'evaluation'\nset ylabel 'misfit'\n") +
+                (positive ? "set logscale y\n" : "") + "set offsets graph 0.02, graph 0.02, 0, 0\nplot " + cmd + "\n");
+}
+
+}  // namespace
+
+std::string calibration_section(const results_db::ResultsDb& db, const std::string& study,
+                                const std::string& figures_dir, const ReportOptions& options, ReportResult& result) {
+  const json j = parse_artifact(stored_artifact(db, study), study);
+  const auto free = free_parameters(j);
+  const json& misfit = member(j, "misfit");
+  const json& valley = member(j, "valley");
+  const json& per_test = member(misfit, "per_test");
+  // The tables go next to figures/, as in the study report's folder.
+  TableWriter table{fs::path(figures_dir).parent_path() / "tables", result};
+
+  std::string md = fmt::format(
+      "Calibration of `{}`, from the results database `{}` alone: the stored calibration (artifact calibration/result, "
+      "also in calibration.json) and the stored curves of its verification runs.\n\n",
+      study, db.path());
+  const int used = integer(j, "runs_used"), budget = integer(j, "budget_runs");
+  md += fmt::format("Mode **{}**, objective **{}**. Surrogate: {}. Stopped because {}. ", text(j, "mode"),
+                    text(j, "objective"), text(j, "surrogate").empty() ? "none" : text(j, "surrogate"),
+                    text(j, "stop_reason").empty() ? "(no reason stored)" : text(j, "stop_reason"));
+  md += fmt::format("DEM runs: {} new of a budget of {}, {} reused from the database, {} failed. ", used, budget,
+                    integer(j, "runs_reused"), integer(j, "failed_runs"));
+  const double overall = num(misfit, "overall");
+  md += std::isfinite(overall) ? fmt::format("Verified misfit (over the fitted tests): **{}**.", fmt_num(overall))
+                               : std::string("No verified misfit: no parameter point was verified.");
+  md += "\n\n";
+  if (flag(j, "budget_exhausted"))
+    md += "**Budget exhausted**: the budget ran out: this is the best verified point, not a converged answer.\n\n";
+  else if (flag(j, "converged"))
+    md += "The calibration converged within its budget.\n\n";
+  else
+    md += "The budget did not run out, but the calibration did not converge either (see why it stopped).\n\n";
+
+  // Parameters.
+  md += "### Calibrated parameters\n\n";
+  {
+    Table t{"calibration_parameters",
+            "Calibrated parameters: the answer, the search bounds, and the range of the valley of near-equivalent sets "
+            "(identified: the valley spans under 25 % of the bounds)",
+            {"parameter", "value", "lower bound", "upper bound", "scale", "valley from", "valley to", "identified"},
+            {},
+            {false, true, true, true, false, true, true, false}};
+    for (const auto& f : member(j, "free")) {
+      const auto v = numbers(member(f, "valley"));
+      const std::string key = text(f, "key");
+      t.rows.push_back({key, fmt_num(num(member(member(j, "parameters"), key.c_str()))), fmt_num(num(f, "lower")),
+                        fmt_num(num(f, "upper")), flag(f, "log_scale") ? "log" : "linear",
+                        v.size() == 2 ? fmt_num(v[0]) : "n/a", v.size() == 2 ? fmt_num(v[1]) : "n/a",
+                        yes_no(member(f, "identified"))});
+    }
+    md += t.rows.empty() ? std::string("No free parameter stored.\n\n") : table(t);
+  }
+
+  // Misfit per test.
+  md += "### Verified misfit per test\n\n";
+  {
+    Table t{"calibration_misfit",
+            "Misfit of the verification runs at the answer, per test (RMS over seeds); held-out tests are not fitted",
+            {"pressure (kPa)", "held out", "total", "q", "volumetric", "responses", "porosity", "porosity note"},
+            {},
+            {true, false, true, true, true, true, true, false}};
+    std::vector<std::string> errors;
+    for (const auto& e : per_test) {
+      t.rows.push_back({kpa(num(e, "confining_pressure_kPa")), yes_no(member(e, "held_out")), fmt_num(num(e, "total")),
+                        fmt_num(num(e, "q")), fmt_num(num(e, "volumetric")), fmt_num(num(e, "responses")),
+                        fmt_num(num(e, "porosity")), text(e, "porosity_note")});
+      if (!text(e, "error").empty())
+        errors.push_back(fmt::format("{} kPa: {}", kpa(num(e, "confining_pressure_kPa")), text(e, "error")));
+    }
+    md += t.rows.empty() ? std::string("No verification run stored.\n\n") : table(t);
+    for (const auto& e : errors) md += "- " + e + "\n";
+    if (!errors.empty()) md += "\n";
+    if (!text(misfit, "definition").empty()) md += "Misfit: " + text(misfit, "definition") + ".\n\n";
+  }
+  const double held = num(misfit, "held_out");
+  md += std::isfinite(held) ? fmt::format("Held-out misfit (over the tests left out of the fit): **{}**.\n\n", fmt_num(held))
+                            : std::string("No test was held out of the fit.\n\n");
+  const double scatter = num(misfit, "replicate_scatter");
+  md += std::isfinite(scatter)
+            ? fmt::format("Replicate scatter (misfit between replicate seeds at the answer): {}; misfit differences "
+                          "below it are packing noise.\n\n",
+                          fmt_num(scatter))
+            : std::string("Replicate scatter: not measured (no replicate seed at the answer).\n\n");
+
+  // Responses at the answer.
+  md += "### Responses at the answer\n\n";
+  {
+    Table t{"calibration_responses",
+            "Responses of the verification run at the answer (first seed) against the recording's",
+            {"pressure (kPa)", "response", "simulated", "recorded", "relative error"},
+            {},
+            {true, false, true, true, true}};
+    for (const auto& e : per_test) {
+      const json& r = member(e, "responses_at_answer");
+      if (!r.is_object()) continue;
+      for (const auto& [name, v] : r.items()) {
+        const double s = num(v, "simulated"), rec = num(v, "recorded");
+        t.rows.push_back({kpa(num(e, "confining_pressure_kPa")), name, fmt_num(s), fmt_num(rec),
+                          std::isfinite(s) && std::isfinite(rec) && rec != 0.0 ? fmt_num((s - rec) / std::abs(rec), 3)
+                                                                                : "n/a"});
+      }
+    }
+    md += t.rows.empty() ? std::string("No responses stored.\n\n") : table(t);
+  }
+
+  // The valley.
+  md += "### The valley of near-equivalent parameter sets\n\n";
+  {
+    const int samples = integer(valley, "samples");
+    const double err = num(valley, "surrogate_error");
+    md += fmt::format("The parameter sets whose misfit, as the surrogate predicts it, is at most the threshold {} (the "
+                      "best misfit combined with the replicate scatter{}): {} surrogate samples inside.\n\n",
+                      fmt_num(num(valley, "threshold")),
+                      std::isfinite(err) ? " and the surrogate's own error near the best, " + fmt_num(err, 3) : "",
+                      samples);
+    const json& corr = member(valley, "correlation");
+    if (corr.is_array() && !corr.empty() && corr.size() == free.size()) {
+      Table t{"calibration_correlation", "Correlation of the (coded) parameter values inside the valley", {"parameter"},
+              {}, {false}};
+      for (const auto& f : free) t.headers.push_back(short_name(f.key)), t.numeric.push_back(true);
+      for (std::size_t r = 0; r < free.size(); ++r) {
+        std::vector<std::string> row{short_name(free[r].key)};
+        const auto v = numbers(corr[r]);
+        for (std::size_t c = 0; c < free.size(); ++c) row.push_back(c < v.size() ? fmt_num(v[c], 3) : "n/a");
+        t.rows.push_back(std::move(row));
+      }
+      md += table(t);
+    } else {
+      md += "No correlation matrix (too few samples in the valley).\n\n";
+    }
+    const auto combos = strings(member(valley, "combinations"));
+    if (combos.empty()) md += "No trade-off found: no poorly determined combination of parameters.\n\n";
+    else {
+      md += "Poorly determined combinations (trade-offs):\n\n";
+      for (const auto& c : combos) md += "- " + c + "\n";
+      md += "\n";
+    }
+  }
+
+  // Figures.
+  md += "### Figures\n\n";
+  if (options.figures) {
+    Figures figs{Plotter(figures_dir, options.gnuplot), result, {}};
+    const std::size_t notes_before = result.notes.size();
+    if (figs.plot.available()) {
+      for (const auto& e : per_test) draw_curves(figs, db, e);
+      draw_valley(figs, free, valley);
+      draw_convergence(figs, member(j, "history"));
+    } else {
+      result.notes.push_back("no figures: gnuplot not found (" + options.gnuplot + ")");
+    }
+    for (const auto& f : figs.drawn) md += md_figure(f);
+    if (figs.drawn.empty()) md += "None drawn.\n\n";
+    if (result.notes.size() > notes_before) {
+      md += "Figures not drawn:\n\n";
+      for (std::size_t i = notes_before; i < result.notes.size(); ++i) md += "- " + result.notes[i] + "\n";
+      md += "\n";
+    }
+  } else {
+    md += "Figures not requested.\n\n";
+  }
+
+  // Notes.
+  const auto notes = strings(member(j, "notes"));
+  if (!notes.empty()) {
+    md += "### Notes\n\n";
+    for (const auto& n : notes) md += "- " + n + "\n";
+    md += "\n";
+  }
+  return md;
+}
+
+ReportResult write_calibration_report(const results_db::ResultsDb& db, const std::string& study,
+                                      const std::string& out_dir, const ReportOptions& options) {
+  const std::string artifact = stored_artifact(db, study);  // throws, naming the study, before writing anything
+  const fs::path dir(out_dir);
+  fs::create_directories(dir / "figures");
+  fs::create_directories(dir / "tables");
+  ReportResult result;
+  write_file_atomic((dir / "calibration.json").string(), artifact);
+  std::string md = fmt::format("# Calibration report: {}\n\n", study);
+  md += calibration_section(db, study, (dir / "figures").string(), options, result);
+  result.index_path = (dir / "index.md").string();
+  write_file_atomic(result.index_path, md);
+  return result;
+}
+
+}  // namespace triaxcal::reports
