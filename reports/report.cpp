@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "reports/calibration_report.hpp"
 #include "reports/plotter.hpp"
 #include "reports/tables.hpp"
 #include "study/analysis/interaction_plot.hpp"
@@ -277,8 +278,12 @@ ReportResult write_report(const results_db::ResultsDb& db, const study::StudyAna
   std::string seeds, pressures;
   for (const auto s : d.seeds) seeds += (seeds.empty() ? "" : ", ") + std::to_string(s);
   for (const auto p : d.confining_pressures_kPa) pressures += (pressures.empty() ? "" : ", ") + fmt::format("{:g}", p);
-  md += fmt::format("- seeds (packings): {}\n- confining pressures (kPa): {}\n- design points: {}, planned runs: {}\n\n",
-                    seeds, pressures, study::point_count(d), study::run_count(d));
+  // A calibration or diagnosis has no fixed plan (point_count throws for it): it chooses its runs as it goes.
+  const bool adaptive = d.kind == study::DesignKind::calibrate || d.kind == study::DesignKind::diagnose;
+  md += fmt::format("- seeds (packings): {}\n- confining pressures (kPa): {}\n", seeds, pressures);
+  md += adaptive ? fmt::format("- design points: none planned (a {} study chooses its runs as it goes)\n\n",
+                               study::to_string(d.kind))
+                 : fmt::format("- design points: {}, planned runs: {}\n\n", study::point_count(d), study::run_count(d));
   md += to_markdown(*by_id["design"]) + "\n";
   md += "## Runs\n\n";
   md += fmt::format("| total | done | failed | other (pending, running, interrupted) |\n|---:|---:|---:|---:|\n"
@@ -309,6 +314,8 @@ ReportResult write_report(const results_db::ResultsDb& db, const study::StudyAna
     for (const auto& n : result.notes) md += "- " + n + "\n";
     md += "\n";
   }
+  if (adaptive && db.find_artifact(a.study, "calibration", "result"))
+    md += "## Calibration\n\n" + calibration_section(db, a.study, (dir / "figures").string(), options, result);
   result.index_path = (dir / "index.md").string();
   write_file_atomic(result.index_path, md);
   return result;

@@ -10,6 +10,8 @@
 //                       factorial grids), contour plots of the fitted surface
 //                       for the coupled pairs
 //   figures/*.gp, *.dat the gnuplot scripts and data behind each figure
+// A calibrate or diagnose study with a stored calibration gets its
+// calibration section too (reports/calibration_report.hpp).
 // Files are written to a temporary name and renamed into place.
 #include <string>
 #include <vector>
