@@ -1,0 +1,228 @@
+#include "study/diagnosis/catalog.hpp"
+
+#include <fmt/core.h>
+#include <limits>
+#include <sstream>
+
+#include "engine/params/parameter_table.hpp"
+#include "engine/protocol/spec_access.hpp"
+
+namespace triaxcal::study::diagnosis {
+namespace {
+
+// The hidden and probe values were chosen with `triaxcal conceal` on a small
+// model: 600 spheres (750 in the concealed runs, seed 101), a 39 x 80 mm
+// cylinder with the PSD of designs/examples/single_test.toml, E 100 MPa,
+// mu 0.5, rolling none, porosity 0.38, smooth platens, one rigid lateral
+// wall, global strains, 1/s to 8 % axial strain, sigma3 = 50/200/400 kPa,
+// measured with `triaxcal responses`. Seed-to-seed scatter of that model
+// without any effect (sd over seeds 101, 102, 103; mean in brackets):
+//   phi_peak  0.6 / 0.7 / 0.4 deg     (24.8 / 24.9 / 25.3 deg)
+//   psi_max   1.6 / 2.2 / 2.9 deg     (11.1 / 6.8 / -0.1 deg)
+//   eps_v end 0.21 / 0.23 / 0.14 %    (-1.13 / +1.42 / +3.24 %, contraction +)
+//   max contraction 0.003 / 0.055 / 0.10 %   (0.80 / 2.06 / 3.30 %)
+// The effect sizes beside each entry are (value with the effect, seed 101)
+// minus that mean, at 50 / 200 / 400 kPa.
+std::vector<Candidate> make_catalog() {
+  std::vector<Candidate> c;
+
+  // mu_r = 0.3: phi_peak +7.9 / +5.2 / +1.8 deg, phi_cs +9.1 / +5.1 / +1.6 deg,
+  // psi_max -1.1 / -5.5 / -7.7 deg, eps_v end +0.9 / +1.5 / +0.9 %. The
+  // friction angles rise far beyond the scatter; dilation falls because the
+  // rolling resistance also acts while the specimen is grown and
+  // consolidated, which leaves it looser (porosity at shear 0.411 against
+  // 0.399 at 50 kPa).
+  c.push_back(Candidate{
+      "rolling_resistance",
+      "rolling resistance (grain shape)",
+      "Real sand grains are angular and interlock; spheres roll far too easily. A rolling moment at each "
+      "contact, capped at mu_r R* |Fn| (elastic-plastic spring, epsd2), stands in for the shape's "
+      "resistance to rolling, the usual way to give spheres the strength and dilatancy of a sand.",
+      "Higher peak and critical-state friction angles at every confining pressure (a steeper failure "
+      "envelope without an intercept; the rise may fall off at high pressure with soft particles); at "
+      "the same density more dilation and a stiffer pre-peak response. Because rolling resistance also "
+      "acts while a DEM specimen is prepared, the packing comes out looser, which can offset the extra "
+      "dilation: compare the friction angles first.",
+      {{"material.rolling_friction", 0.0, 0.5, false, 0.3, 0.3}},
+      {{"material.rolling_model", "epsd2"}},
+      {}});
+
+  // platen friction 0.6 with 8 rings (mean of seeds 101-103 against the
+  // mean without): max contraction +0.13 / +0.32 / +0.40 %, eps_v end
+  // +0.31 / +0.39 / +0.38 %, phi_peak +0.9 / +1.6 / +0.5 deg, psi_max
+  // 0.0 / +1.6 / +0.5 deg: more contraction at every pressure (max
+  // contraction 4-40 times the one-seed scatter, eps_v end 1.5-2.7 times),
+  // little in q: the weakest of the four, as end effects on a specimen of
+  // H/D = 2 are. Platen friction 1.0 (seed 101) gave no more (eps_v end
+  // -0.92 / +1.39 / +3.43 %, max contraction 0.92 / 2.27 / 3.56 %), so 0.6.
+  c.push_back(Candidate{
+      "end_restraint",
+      "end restraint (rough platens)",
+      "Rough platens hold the specimen's ends by friction: dead zones form under them and the specimen "
+      "barrels, so the whole-specimen (global) strains mix a dilating middle with ends that barely deform. "
+      "Modelled by platen friction with a lateral boundary of servo-controlled rings that lets the "
+      "specimen barrel as a membrane does. It cannot explain middle-layer (camera) measurements.",
+      "In global measurements: more contraction and a smaller, later dilation (eps_v larger, that is more "
+      "contractive, at the end and at its maximum), a rounder peak and less post-peak softening; the "
+      "difference is mostly in eps_v, while q/sigma3 changes little.",
+      {{"boundary.platen_friction", 0.0, 1.0, false, 0.6, 0.6}},
+      {},
+      {{"boundary.lateral_rings", 8.0}}});
+
+  // c = 150 kPa: phi_peak +7.2 / +2.2 / +0.5 deg, phi_cs +6.1 / +2.2 / +0.5
+  // deg, E50 +36 / +13 / +4 %, psi_max +2.8 / +1.1 / -0.8 deg, eps_v end
+  // -0.1 / +0.3 / +0.2 %, max contraction +0.43 / +0.31 / +0.17 %: a
+  // strength excess that shrinks with pressure, 12 times the scatter at
+  // 50 kPa and within it at 400 kPa. The extra contraction is a looser
+  // packing: adhesion acts while the specimen is prepared (porosity at shear
+  // 0.4065 against 0.3991 at 50 kPa).
+  c.push_back(Candidate{
+      "cohesion",
+      "inter-particle cohesion (bonding, suction)",
+      "Cementation, fines bridging the grains or capillary suction in a moist sand make the grains stick: "
+      "an adhesive force F_a = c pi R*^2 at each particle contact, which also raises the sliding limit to "
+      "mu (Fn + F_a). Its share of the contact forces falls as the confining pressure rises.",
+      "A strength excess that shrinks with confining pressure: a cohesion intercept in the Mohr-Coulomb "
+      "envelope, so phi_peak and phi_cs are raised most at the lowest pressure and hardly at the highest; "
+      "a stiffer response (E50) at low pressure. A DEM specimen prepared with adhesion on also comes out "
+      "looser and contracts a little more.",
+      {{"material.cohesion_kPa", 0.0, 500.0, false, 150.0, 150.0}},
+      {},
+      {}});
+
+  // sigma_c = 3 MPa (same seed 101 with and without, so differences are the
+  // effect alone): phi_peak 0.0 / -0.4 / -2.8 deg, psi_max 0.0 / -0.7 /
+  // -13.4 deg, eps_v end 0.0 / +0.19 / +1.34 %; the 50 kPa test is unchanged
+  // bit for bit (no contact reaches the cap). 4 MPa gave only -1.0 deg and
+  // +0.5 % at 400 kPa; 2.5 MPa -4.6 deg and +1.9 %; 2 MPa (the probe:
+  // clearly on for a single run) 0.0 / -1.4 / -7.1 deg and +0.2 / +1.5 /
+  // +2.6 %.
+  c.push_back(Candidate{
+      "grain_crushing",
+      "grain crushing (breakage at high stress)",
+      "Sand grains break when their contact forces grow large: asperities first, then whole grains "
+      "(Hardin 1985; McDowell & Bolton 1998, who tie the onset to the grains' tensile strength and the "
+      "yielding of the sand). Breakage makes a dense sand contract and lose dilatancy and strength as the "
+      "stress rises (Bolton's 1986 relative dilatancy index falls with ln p at a rate set by the grains' "
+      "crushing strength); unbreakable spheres cannot show it. Modelled by a cap on the Hertz normal force, "
+      "F_c = sigma_c 4 R*^2 (the contact yields instead of carrying more), with sigma_c the crushing "
+      "strength.",
+      "A strength deficit and extra contraction that grow with confining pressure: phi_peak and psi_max "
+      "fall more at high pressure than at low (a curved, concave failure envelope), eps_v at the end is "
+      "more contractive, the peak comes later; little or no change at the lowest pressure.",
+      {{"material.crushing_strength_MPa", 1.0, 100.0, true, 3.0, 2.0}},
+      {},
+      {}});
+
+  return c;
+}
+
+// Wraps `text` to lines of at most `width` characters after `indent`.
+std::string wrap(const std::string& text, std::size_t indent, std::size_t width = 78) {
+  std::istringstream words(text);
+  std::string out(indent, ' '), word;
+  std::size_t column = indent;
+  bool first = true;
+  while (words >> word) {
+    if (!first && column + 1 + word.size() > width) {
+      out += "\n" + std::string(indent, ' ');
+      column = indent;
+      first = true;
+    }
+    if (!first) {
+      out += ' ';
+      ++column;
+    }
+    out += word;
+    column += word.size();
+    first = false;
+  }
+  return out + "\n";
+}
+
+// The value of a numeric key in the key's units, or NaN when the engine
+// does not declare it.
+double value_of(const engine::TriaxialSpec& spec, const std::string& key) {
+  if (!engine::find_parameter(key)) return std::numeric_limits<double>::quiet_NaN();
+  return engine::get_parameter(spec, key);
+}
+
+}  // namespace
+
+const std::vector<Candidate>& catalog() {
+  static const std::vector<Candidate> entries = make_catalog();
+  return entries;
+}
+
+const Candidate* find_candidate(std::string_view name) {
+  for (const auto& c : catalog())
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+std::string candidate_names() {
+  std::string out;
+  for (const auto& c : catalog()) out += (out.empty() ? "" : ", ") + c.name;
+  return out;
+}
+
+std::string not_applicable_reason(const Candidate& c, const engine::TriaxialSpec& base,
+                                  const std::string& measurement) {
+  for (const auto& p : c.parameters)
+    if (!engine::find_parameter(p.key)) return "the engine has no parameter " + p.key;
+  for (const auto& [key, value] : c.set_choices)
+    if (!engine::find_parameter(key)) return "the engine has no parameter " + key;
+  for (const auto& [key, value] : c.set_values)
+    if (!engine::find_parameter(key)) return "the engine has no parameter " + key;
+
+  if (c.name == "rolling_resistance") {
+    const double mu_r = value_of(base, "material.rolling_friction");
+    const std::string model = engine::get_choice(base, "material.rolling_model");
+    if (mu_r > 0.0 && model != "none")
+      return fmt::format("the model already has rolling resistance (material.rolling_model = {}, "
+                         "material.rolling_friction = {:g})",
+                         model, mu_r);
+  } else if (c.name == "end_restraint") {
+    if (measurement == "middle_layers")
+      return "the recordings are middle_layers measurements, taken away from the platens, which end "
+             "restraint hardly affects";
+    const double mu_p = value_of(base, "boundary.platen_friction");
+    if (mu_p > 0.0) return fmt::format("the model already has rough platens (boundary.platen_friction = {:g})", mu_p);
+  } else if (c.name == "cohesion") {
+    const double coh = value_of(base, "material.cohesion_kPa");
+    if (coh > 0.0) return fmt::format("the model already has cohesion (material.cohesion_kPa = {:g})", coh);
+  } else if (c.name == "grain_crushing") {
+    const double s = value_of(base, "material.crushing_strength_MPa");
+    if (s > 0.0)
+      return fmt::format("the model already has grain crushing (material.crushing_strength_MPa = {:g})", s);
+  }
+  return "";
+}
+
+std::string catalog_listing() {
+  std::string out = "Missing-physics catalog (triaxcal diagnose): each entry names what a DEM model of a sand\n"
+                    "may leave out, the parameters that model it and the signature it leaves on drained\n"
+                    "triaxial curves.\n";
+  for (const auto& c : catalog()) {
+    out += fmt::format("\n{}: {}\n", c.name, c.title);
+    out += "  meaning:\n" + wrap(c.meaning, 4);
+    out += "  parameters:\n";
+    for (const auto& p : c.parameters) {
+      const auto info = engine::find_parameter(p.key);
+      const std::string unit = info && !info->unit.empty() ? std::string(info->unit) : "-";
+      out += fmt::format("    {} [{}]: bounds {:g} to {:g}{}, hidden value {:g}, probe value {:g}{}\n", p.key, unit,
+                         p.lower, p.upper, p.log_scale ? " (log scale)" : "", p.hidden_value, p.probe_value,
+                         info ? "" : " (not declared by this engine)");
+    }
+    if (!c.set_choices.empty() || !c.set_values.empty()) {
+      out += "  settings when on:";
+      for (const auto& [key, value] : c.set_choices) out += fmt::format(" {} = {}", key, value);
+      for (const auto& [key, value] : c.set_values) out += fmt::format(" {} = {:g}", key, value);
+      out += "\n";
+    }
+    out += "  signature:\n" + wrap(c.signature, 4);
+  }
+  return out;
+}
+
+}  // namespace triaxcal::study::diagnosis
