@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   triaxcal::cli::add_query_verb(app);
   triaxcal::cli::add_analyze_verb(app);
   triaxcal::cli::add_report_verb(app);
+  triaxcal::cli::add_conceal_verb(app);
 
   try {
     app.parse(argc, argv);

@@ -12,5 +12,6 @@ void add_query_verb(CLI::App& app);
 void add_run_verb(CLI::App& app);
 void add_analyze_verb(CLI::App& app);
 void add_report_verb(CLI::App& app);
+void add_conceal_verb(CLI::App& app);
 
 }  // namespace triaxcal::cli
