@@ -1,7 +1,11 @@
 // `triaxcal calibrate DESIGN.toml [--db FILE] [--out DIR] [--jobs N] [--mode surrogate|direct]`:
 // calibrate the free parameters of a design's [calibration] section against
 // its recordings, verifying with DEM runs stored in the results database.
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <limits>
+#include <nlohmann/json.hpp>
 #include <fmt/core.h>
 #include <thread>
 #include <unistd.h>
@@ -26,7 +30,43 @@ struct CalibrateArgs {
   std::string mode;
   int jobs = 0;
   int budget = 0;
+  std::vector<std::string> evaluate;  // key=value of every free parameter: misfit of that point only
 };
+
+// --evaluate: the verified misfit of one given point, per test, as JSON.
+void evaluate_point(const CalibrateArgs& a, const study::Design& design, const study::calibration::CalibrationSpec& spec,
+                    study::calibration::DbEvaluator& evaluator) {
+  std::vector<double> values(spec.free.size(), std::numeric_limits<double>::quiet_NaN());
+  for (const auto& kv : a.evaluate) {
+    const auto eq = kv.find('=');
+    const std::string key = kv.substr(0, eq);
+    const auto it = std::find_if(spec.free.begin(), spec.free.end(), [&](const auto& f) { return f.key == key; });
+    if (eq == std::string::npos || it == spec.free.end())
+      throw engine::InputError("--evaluate " + kv + ": give KEY=VALUE for a free parameter of the design");
+    values[static_cast<std::size_t>(it - spec.free.begin())] = std::stod(kv.substr(eq + 1));
+  }
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (!std::isfinite(values[i])) throw engine::InputError("--evaluate: no value for " + spec.free[i].key);
+  std::vector<int> targets;
+  for (std::size_t t = 0; t < spec.targets.size(); ++t) targets.push_back(static_cast<int>(t));
+  const auto e = evaluator.evaluate({values}, targets, design.seeds, "evaluate").front();
+  std::vector<study::calibration::TestMisfit> fitted;
+  nlohmann::json j;
+  j["parameters"] = nlohmann::json::object();
+  for (std::size_t i = 0; i < values.size(); ++i) j["parameters"][spec.free[i].key] = values[i];
+  j["per_test"] = nlohmann::json::array();
+  for (const auto& r : e.runs) {
+    const auto& t = spec.targets[static_cast<std::size_t>(r.target)];
+    if (r.ok && !t.held_out) fitted.push_back(r.misfit);
+    j["per_test"].push_back({{"confining_pressure_kPa", t.confining_pressure_kPa}, {"seed", r.seed}, {"ok", r.ok},
+                             {"error", r.error}, {"total", r.ok ? nlohmann::json(r.misfit.total) : nlohmann::json()},
+                             {"q", r.ok ? nlohmann::json(r.misfit.q) : nlohmann::json()},
+                             {"volumetric", r.ok ? nlohmann::json(r.misfit.volumetric) : nlohmann::json()}});
+  }
+  j["misfit"] = fitted.empty() ? nlohmann::json() : nlohmann::json(study::calibration::overall_misfit(fitted));
+  j["runs_used"] = e.new_runs;
+  fmt::print("{}\n", j.dump(2));
+}
 
 void run(const CalibrateArgs& a) {
   const study::Design design = study::read_design_file(a.design);
@@ -48,6 +88,10 @@ void run(const CalibrateArgs& a) {
   study::ThreadExecutor executor(jobs);
   study::calibration::DbEvaluator evaluator(design, spec, db, executor, options, design.name);
 
+  if (!a.evaluate.empty()) {
+    evaluate_point(a, design, spec, evaluator);
+    return;
+  }
   for (const auto& t : spec.targets)
     fmt::print(stderr, "test {:g} kPa{}: {} ({})\n", t.confining_pressure_kPa, t.held_out ? " (held out)" : "",
                t.source, t.porosity_note);
@@ -100,6 +144,9 @@ void add_calibrate_verb(CLI::App& app) {
   verb->add_option("--mode", args->mode, "surrogate (default) or direct (NLopt drives DEM runs)")
       ->check(CLI::IsMember({"surrogate", "direct"}));
   verb->add_option("--budget", args->budget, "override calibration.budget_runs")->check(CLI::Range(1, 1000000));
+  verb->add_option("--evaluate", args->evaluate,
+                   "only evaluate this point (KEY=VALUE for each free parameter): its misfit per test, as JSON")
+      ->delimiter(',');
   verb->callback([args] { run(*args); });
 }
 
