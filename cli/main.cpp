@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   triaxcal::cli::add_analyze_verb(app);
   triaxcal::cli::add_report_verb(app);
   triaxcal::cli::add_conceal_verb(app);
+  triaxcal::cli::add_calibrate_verb(app);
 
   try {
     app.parse(argc, argv);

@@ -13,5 +13,6 @@ void add_run_verb(CLI::App& app);
 void add_analyze_verb(CLI::App& app);
 void add_report_verb(CLI::App& app);
 void add_conceal_verb(CLI::App& app);
+void add_calibrate_verb(CLI::App& app);
 
 }  // namespace triaxcal::cli
