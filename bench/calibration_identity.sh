@@ -8,8 +8,9 @@
 #
 # Tolerance: the truth's own misfit (the truth run at the calibration's seed
 # against the recordings: what a perfect answer scores, since packings
-# differ between seeds) plus the replicate scatter the calibration measures.
-# A mode reaches it at the first verified point whose misfit is within it.
+# differ between seeds). A mode reaches it at the first verified point that
+# fits at least as well as the truth. The parameters' errors against the
+# truth are printed beside, with the valley the replicate scatter allows.
 # Usage: bench/calibration_identity.sh [--jobs N]
 # Last line: surrogate_runs_used=.. surrogate_runs_to_tolerance=.. surrogate_wall_s=.. surrogate_misfit=..
 #            direct_runs_used=.. direct_runs_to_tolerance=.. direct_wall_s=.. direct_misfit=.. truth_misfit=.. tolerance=..
@@ -49,9 +50,7 @@ PY
   echo "mode=$mode runs_used=${used[$mode]} wall_s=${wall[$mode]} verified_misfit=${misfit[$mode]} replicate_scatter=${scatter[$mode]}"
   sed -n 's/^  \(material\.[a-z_A-Z]* = .*\)/    \1/p' "$work/$mode.log"
 done
-# One tolerance for both modes: the truth's misfit plus the surrogate run's
-# measured replicate scatter (the direct mode measures its own too).
-tol=$(awk -v t="$truth" -v s="${scatter[surrogate]}" 'BEGIN { printf "%.4f", t + s }')
+tol=$(awk -v t="$truth" 'BEGIN { printf "%.4f", t }')
 for mode in surrogate direct; do
   to_tol[$mode]=$(python3 - "$work/$mode/calibration.json" "$tol" <<'PY'
 import json, sys
@@ -66,5 +65,13 @@ else:
 PY
 )
 done
-echo "truth_misfit=$truth tolerance=$tol (truth misfit + replicate scatter)"
+echo "truth_misfit=$truth tolerance=$tol (the truth's own misfit at the calibration's seed)"
+python3 - "$work/surrogate/calibration.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+truth = {"material.sliding_friction": 0.45, "material.rolling_friction": 0.25, "material.young_modulus_MPa": 150.0}
+for f in j["free"]:
+    k = f["key"]
+    print(f"  surrogate {k}: {j['parameters'][k]:.4g} (truth {truth[k]:g}); valley {f.get('valley')} identified={f.get('identified')}")
+PY
 echo "surrogate_runs_used=${used[surrogate]} surrogate_runs_to_tolerance=${to_tol[surrogate]} surrogate_wall_s=${wall[surrogate]} surrogate_misfit=${misfit[surrogate]} direct_runs_used=${used[direct]} direct_runs_to_tolerance=${to_tol[direct]} direct_wall_s=${wall[direct]} direct_misfit=${misfit[direct]} truth_misfit=$truth tolerance=$tol"

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   triaxcal::cli::add_report_verb(app);
   triaxcal::cli::add_conceal_verb(app);
   triaxcal::cli::add_calibrate_verb(app);
+  triaxcal::cli::add_diagnose_verb(app);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# The diagnosis on concealed data (issue 7): for each catalog effect and for
+# none (the control), recordings are made from bench/designs/diagnosis_base.toml
+# with that effect switched on at its hidden value (`triaxcal conceal`:
+# another seed, 1.25 x the particles, measurement noise) at 50, 200 and
+# 400 kPa; `triaxcal diagnose` then runs on them without being told, with
+# mu and E free in the base calibration. Prints the confusion matrix (truth
+# by row, the diagnosis by column), the RMSE before and after and the DEM
+# runs used per case.
+# Usage: bench/diagnosis_confusion.sh [--jobs N] [--particles N]
+# Last line: correct=K/5 control_flagged=yes|no min_rmse_reduction_percent=R runs_total=N wall_s=S
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$(dirname "$here")"
+jobs=2
+particles=""
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --jobs) jobs="$2"; shift 2 ;;
+    --particles) particles="$2"; shift 2 ;;
+    *) echo "unknown option $1" >&2; exit 2 ;;
+  esac
+done
+bash "$root/scripts/build.sh" >/dev/null
+exe="$root/build/cli/triaxcal"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+cp "$here/designs/diagnosis_base.toml" "$work/base.toml"
+[[ -n "$particles" ]] && sed -i "s/^particle_count = .*/particle_count = $particles/" "$work/base.toml"
+effects=(none rolling_resistance end_restraint cohesion grain_crushing)
+results="$here/results/diagnosis"
+mkdir -p "$results"
+start_all=$(date +%s.%N)
+declare -A got before after runs
+for e in "${effects[@]}"; do
+  "$exe" conceal "$work/base.toml" --effect "$e" --out "$work/rec_$e" --truth "$work/truth_$e.json" >/dev/null 2>&1
+  sed -e 's/^\[\(material\|specimen\|boundary\|test\)\]/[base.\1]/' "$work/base.toml" > "$work/base_part.toml"
+  {
+    printf '[study]\nname = "concealed-%s"\nkind = "diagnose"\nseeds = [1]\n' "$e"
+    cat "$work/base_part.toml"
+    printf '\n[calibration]\nrecordings = "rec_%s"\n' "$e"
+    printf 'free = { "material.sliding_friction" = [0.2, 0.9], "material.young_modulus_MPa" = [40.0, 400.0] }\n'
+    printf 'objective = "curves"\nbudget_runs = 33\n\n[diagnosis]\nbudget_runs = 160\nleading = 2\n'
+  } > "$work/design_$e.toml"
+  "$exe" diagnose "$work/design_$e.toml" --db "$work/$e.db" --jobs "$jobs" --out "$work/out_$e" \
+    >"$work/log_$e.txt" 2>"$work/err_$e.txt"
+  cp "$work/out_$e/diagnosis.json" "$results/diagnosis_$e.json"
+  read -r got[$e] before[$e] after[$e] runs[$e] < <(python3 - "$work/out_$e/diagnosis.json" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1]))
+print(j["missing_physics"], j["rmse_before"], j["rmse_after"], j["runs_used"])
+PY
+)
+  echo "truth=$e diagnosed=${got[$e]} rmse_before=${before[$e]} rmse_after=${after[$e]} runs_used=${runs[$e]}"
+done
+end_all=$(date +%s.%N)
+python3 - "$results" "${effects[@]}" <<'PY'
+import json, sys
+folder, effects = sys.argv[1], sys.argv[2:]
+names = effects
+got = {e: json.load(open(f"{folder}/diagnosis_{e}.json"))["missing_physics"] for e in effects}
+w = max(len(n) for n in names) + 2
+print("confusion matrix (rows: hidden effect, columns: diagnosis)")
+print(" " * w + "".join(n[:12].rjust(14) for n in names))
+for e in effects:
+    print(e.ljust(w) + "".join(("1" if got[e] == n else ".").rjust(14) for n in names))
+PY
+correct=0; control_flagged=no; min_red=100; total=0
+for e in "${effects[@]}"; do
+  [[ "${got[$e]}" == "$e" ]] && correct=$((correct + 1))
+  [[ "$e" == none && "${got[$e]}" != none ]] && control_flagged=yes
+  total=$((total + runs[$e]))
+  if [[ "$e" != none ]]; then
+    red=$(awk -v b="${before[$e]}" -v a="${after[$e]}" 'BEGIN { printf "%.1f", 100 * (1 - a / b) }')
+    min_red=$(awk -v m="$min_red" -v r="$red" 'BEGIN { print (r < m ? r : m) }')
+  fi
+done
+echo "correct=$correct/${#effects[@]} control_flagged=$control_flagged min_rmse_reduction_percent=$min_red runs_total=$total wall_s=$(awk -v a="$start_all" -v b="$end_all" 'BEGIN { printf "%.0f", b - a }')"

@@ -1,0 +1,21 @@
+#pragma once
+// The report of a diagnosis (issue 7): index.md with the conclusion in plain
+// words, the mismatch map (table and heat map), the ranking of the catalog's
+// candidates with their evidence, the chosen physics with its fitted
+// parameters, and the fit before and after per test (table and overlaid
+// curves); diagnosis.json beside it.
+//   figures/diagnosis_mismatch.svg|png       the mismatch map
+//   figures/diagnosis_fit_q.svg|png          recorded, before and after: q/sigma3
+//   figures/diagnosis_fit_eps_v.svg|png      the same for eps_v
+//   tables/diagnosis_mismatch.csv, diagnosis_responses.csv
+#include <string>
+
+#include "reports/report.hpp"
+#include "study/diagnosis/diagnose.hpp"
+
+namespace triaxcal::reports {
+
+ReportResult write_diagnosis_report(const study::diagnosis::DiagnosisResult& result, const std::string& out_dir,
+                                    const ReportOptions& options = {});
+
+}  // namespace triaxcal::reports
