@@ -23,6 +23,7 @@ using calibration::TestRun;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 constexpr std::array kKeys{"candidates", "budget_runs", "leading", "min_score", "none_ratio"};
+constexpr int kJudgeSeeds = 3;
 
 // The misfit's view of one test as a vector: q/sigma3 over the recorded
 // peak and eps_v over the recorded range on the strain grid, each weighted
@@ -61,7 +62,9 @@ class Driver {
   Driver(const Design& d, const CalibrationSpec& base, const DiagnosisSpec& spec, results_db::ResultsDb& db,
          Executor& ex, const DiagnoseOptions& o)
       : d_(d), base_(base), spec_(spec), db_(db), ex_(ex), o_(o) {
-    if (base_.replicate_seeds < 1) base_.replicate_seeds = 1;  // the scatter is the yardstick
+    // The scatter is the yardstick, and the replicate packings at the
+    // answer are also the unbiased judges of a candidate (below): three.
+    base_.replicate_seeds = std::max(base_.replicate_seeds, kJudgeSeeds);
     for (std::size_t i = 0; i < base_.targets.size(); ++i)
       if (!base_.targets[i].held_out) fitted_.push_back(static_cast<int>(i));
     for (int t : fitted_)
@@ -84,7 +87,9 @@ class Driver {
       return std::move(r_);
     }
     build_mismatch();
-    const double m0 = r_.base.best_misfit, s = r_.base.replicate_scatter;
+    base_judged_ = judged_misfits(r_.base);
+    if (!base_judged_.empty()) r_.rmse_before = r_.rmse_after = mean(base_judged_);
+    const double m0 = r_.rmse_before, s = r_.base.replicate_scatter;
     if (s > 0.0 && m0 <= spec_.none_ratio * s) {
       r_.conclusion = fmt::format(
           "nothing is missing: the calibrated base model's misfit {:.4f} is within {:g} x the replicate scatter "
@@ -112,6 +117,28 @@ class Driver {
     return c;
   }
   int budget_left() const { return spec_.budget_runs - r_.runs_used; }
+
+  static double mean(const std::vector<double>& v) {
+    double m = 0.0;
+    for (double x : v) m += x;
+    return v.empty() ? kNaN : m / static_cast<double>(v.size());
+  }
+
+  // The overall misfit of a calibration's answer at each replicate seed
+  // (the "replicate" evaluation): packings the search never saw, so these
+  // are unbiased where the best verified misfit is the luckiest of many.
+  std::vector<double> judged_misfits(const calibration::CalibrationResult& c) const {
+    std::vector<double> out;
+    for (const auto& e : c.history) {
+      if (e.origin != "replicate") continue;
+      std::map<std::uint64_t, std::vector<calibration::TestMisfit>> by_seed;
+      for (const auto& run : e.runs)
+        if (run.ok) by_seed[run.seed].push_back(run.misfit);
+      for (const auto& [seed, tests] : by_seed)
+        if (tests.size() == fitted_.size()) out.push_back(calibration::overall_misfit(tests));
+    }
+    return out;
+  }
 
   void build_mismatch() {
     std::vector<MismatchInput> in;
@@ -267,7 +294,7 @@ class Driver {
   }
 
   void model() {
-    const double m0 = r_.base.best_misfit, s = std::max(r_.base.replicate_scatter, 0.0);
+    const double m0 = r_.rmse_before, s = std::max(r_.base.replicate_scatter, 0.0);
     const double n_eff = 10.0 * static_cast<double>(fitted_.size());
     std::vector<RankedCandidate*> leading;
     for (auto& rc : r_.ranking)
@@ -280,7 +307,7 @@ class Driver {
           100.0 * spec_.min_score, m0, s);
       return;
     }
-    double best_aic = 0.0;
+    double best_aic = 0.0, chosen_misfit = kNaN;
     RankedCandidate* chosen = nullptr;
     std::optional<calibration::CalibrationResult> chosen_result;
     for (std::size_t i = 0; i < leading.size() && !cancelled(); ++i) {
@@ -302,17 +329,40 @@ class Driver {
       rc.recalibrated = true;
       rc.stop_reason = res.stop_reason;
       if (res.best.empty()) continue;
-      rc.misfit_after = res.best_misfit;
       for (std::size_t j = 0; j < sc.free.size(); ++j) rc.parameters.push_back({sc.free[j].key, res.best[j]});
+      // Judged as the base was: at the same replicate seeds (its own
+      // calibration ran them at its answer), paired seed by seed, so the
+      // comparison is between models on the same packings and neither
+      // side profits from the search's luck.
+      const auto judged = judged_misfits(res);
       const int extra = static_cast<int>(c.parameters.size());
-      rc.aic_change = n_eff * std::log(res.best_misfit * res.best_misfit / (m0 * m0)) + 2.0 * extra;
-      const bool beyond_noise = m0 - res.best_misfit > 0.5 * s;
-      rc.evidence += fmt::format("; modelled: misfit {:.4f} -> {:.4f}, AIC change {:+.1f}{}", m0, res.best_misfit,
-                                 rc.aic_change, beyond_noise ? "" : " (the drop is within half the replicate scatter)");
+      if (judged.size() != base_judged_.size() || judged.empty()) {
+        rc.misfit_after = res.best_misfit;
+        rc.evidence += "; modelled, but its replicate runs are incomplete: not judged";
+        continue;
+      }
+      std::vector<double> diff;
+      for (std::size_t j = 0; j < judged.size(); ++j) diff.push_back(base_judged_[j] - judged[j]);
+      const double gain = mean(diff);
+      double var = 0.0;
+      for (double d : diff) var += (d - gain) * (d - gain);
+      const double se = diff.size() > 1 ? std::sqrt(var / static_cast<double>(diff.size() - 1) / static_cast<double>(diff.size())) : kNaN;
+      const double m_c = mean(judged);
+      rc.misfit_after = m_c;
+      rc.aic_change = n_eff * std::log(m_c * m_c / (m0 * m0)) + 2.0 * extra;
+      // Beyond noise: the paired gain must exceed twice its standard error
+      // and a tenth of the base misfit (three pairs give a rough error).
+      const bool beyond_noise = gain > 2.0 * se && gain > 0.1 * m0;
+      rc.evidence += fmt::format(
+          "; modelled: misfit at {} replicate packings {:.4f} -> {:.4f} (paired gain {:.4f} +- {:.4f}), AIC change "
+          "{:+.1f}{}",
+          judged.size(), m0, m_c, gain, se, rc.aic_change,
+          beyond_noise ? "" : " (the gain is within the replicate scatter)");
       if (rc.aic_change < best_aic && beyond_noise) {
         best_aic = rc.aic_change;
         chosen = &rc;
         chosen_result = std::move(res);
+        chosen_misfit = m_c;
       }
     }
     if (chosen == nullptr) {
@@ -324,7 +374,7 @@ class Driver {
     }
     const Candidate& c = *find_candidate(chosen->name);
     r_.missing_physics = chosen->name;
-    r_.rmse_after = chosen_result->best_misfit;
+    r_.rmse_after = chosen_misfit;
     std::string params;
     for (const auto& [k, v] : chosen->parameters) params += fmt::format("{}{} = {:.4g}", params.empty() ? "" : ", ", k, v);
     r_.conclusion = fmt::format("missing physics: {} ({}). {} Modelled with {}: misfit {:.4f} -> {:.4f} ({:.0f} % lower).",
@@ -349,6 +399,7 @@ class Driver {
   const DiagnoseOptions& o_;
   std::vector<int> fitted_;
   std::vector<std::vector<double>> grids_;
+  std::vector<double> base_judged_;
   DiagnosisResult r_;
 };
 

@@ -5,7 +5,9 @@
 //
 //  1. Calibrate the base model ([calibration]); its answer, replicate runs
 //     and the recordings give the mismatch map (mismatch_map.hpp).
-//  2. When the base misfit is within the replicate scatter, nothing is
+//  2. The base misfit is judged at three replicate packings (seeds the
+//     search never saw, so it is not the luckiest of many evaluations).
+//     When it is well within the replicate scatter (none_ratio), nothing is
 //     missing (said, and the search stops).
 //  3. Signatures: at the base answer, one DEM run per test with each
 //     applicable candidate switched on at its probe value, and one with each
@@ -23,8 +25,10 @@
 //     information criterion on the verified misfit,
 //       AIC = n_eff ln(m^2) + 2 k,  n_eff = 5 strain ranges x 2 curves x tests
 //     (the curve's grid points are strongly correlated; the mismatch map's
-//     cells are the independent pieces of evidence), and asks in addition
-//     that the misfit drop by more than half the replicate scatter. The
+//     cells are the independent pieces of evidence), where m is the misfit
+//     at the same three replicate packings for base and candidate, and asks
+//     in addition that the paired gain (base - candidate, seed by seed)
+//     exceed twice its standard error and a tenth of the base misfit. The
 //     lowest AIC wins; the base model when no candidate passes.
 //
 // The design's [diagnosis] section (optional):
@@ -33,7 +37,7 @@
 //   budget_runs = 200       # all DEM runs of the diagnosis, base calibration included
 //   leading = 2             # candidates re-calibrated
 //   min_score = 0.15        # share of the unexplained residual a candidate must explain
-//   none_ratio = 1.5        # nothing missing when base misfit <= none_ratio x replicate scatter
+//   none_ratio = 0.8        # nothing missing when base misfit <= none_ratio x replicate scatter
 #include <functional>
 #include <optional>
 #include <string>
@@ -53,7 +57,7 @@ struct DiagnosisSpec {
   int budget_runs = 200;
   int leading = 2;
   double min_score = 0.15;
-  double none_ratio = 1.5;
+  double none_ratio = 0.8;
 };
 
 // Reads [diagnosis] (absent: defaults). Throws engine::InputError naming the

@@ -1,0 +1,137 @@
+// The diagnosis proven on concealed data at a small size (issue 7): the
+// recordings come from the engine with one catalog effect switched on, or
+// none, with another seed, 1.25 x the particles and measurement noise; the
+// diagnosis runs without being told. Required: each hidden effect named,
+// the control not flagged, the RMSE down by at least 30 % where an effect
+// was hidden. (bench/diagnosis_confusion.sh runs the whole catalog at a
+// larger size.)
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include "engine/core/errors.hpp"
+#include "engine/measure/recording.hpp"
+#include "results_db/results_db.hpp"
+#include "study/calibration/calibration.hpp"
+#include "study/design.hpp"
+#include "study/diagnosis/conceal.hpp"
+#include "study/diagnosis/diagnose.hpp"
+#include "study/executor.hpp"
+
+using namespace triaxcal;
+using namespace triaxcal::study;
+namespace fs = std::filesystem;
+
+namespace {
+
+// 600 spheres (750 in the concealed recordings), 39 x 80 mm, global strains,
+// smooth platens, 8 rings, to 8 % strain at 50, 200 and 400 kPa: about a
+// second a run.
+constexpr const char* kBase = R"(
+[base.material]
+young_modulus_MPa = 100.0
+poisson_ratio = 0.25
+sliding_friction = 0.5
+rolling_model = "none"
+rolling_friction = 0.0
+[base.specimen]
+diameter_mm = 39.0
+height_mm = 80.0
+particle_count = 600
+porosity = 0.38
+psd = [[0.25, 0.00], [0.28, 0.12], [0.30, 0.22], [0.33, 0.40], [0.35, 0.50], [0.38, 0.65], [0.42, 0.82], [0.46, 0.94], [0.50, 1.00]]
+[base.boundary]
+platen_friction = 0.0
+lateral_rings = 8
+[base.test]
+axial_strain_rate_per_s = 1.0
+final_axial_strain = 0.08
+measurement = "global"
+)";
+
+diagnosis::DiagnosisResult diagnose_concealed(const std::string& effect, const fs::path& dir) {
+  fs::create_directories(dir / "rec");
+  const std::string design_text = fmt::format(R"([study]
+name = "concealed-{}"
+kind = "diagnose"
+seeds = [1]
+{}
+[calibration]
+recordings = "rec"
+free = {{ "material.sliding_friction" = [0.2, 0.9], "material.young_modulus_MPa" = [40.0, 400.0] }}
+objective = "curves"
+budget_runs = 33
+[diagnosis]
+budget_runs = 160
+leading = 2
+)",
+                                              effect, kBase);
+  const fs::path design_path = dir / "design.toml";
+  const Design design = design_from_text(design_text, design_path.string());
+  diagnosis::ConcealOptions conceal;
+  conceal.effect = effect;
+  for (const auto& r : diagnosis::make_concealed_recordings(design.base, conceal))
+    engine::write_recording((dir / "rec" / r.file_name).string(), r.recording);
+  const auto cal = calibration::read_calibration_spec(design);
+  const auto spec = diagnosis::read_diagnosis_spec(design);
+  auto db = results_db::ResultsDb::open((dir / "runs.db").string());
+  ThreadExecutor executor(2);
+  return diagnosis::diagnose(design, cal, spec, db, executor);
+}
+
+}  // namespace
+
+TEST_CASE("diagnosis names hidden effects on concealed data and leaves the control alone", "[diagnosis][dem]") {
+  const fs::path root = fs::temp_directory_path() / fmt::format("triaxcal-diagnose-{}", ::getpid());
+  fs::remove_all(root);
+  for (const std::string effect : {"none", "cohesion", "rolling_resistance"}) {
+    DYNAMIC_SECTION("hidden effect: " << effect) {
+      const auto r = diagnose_concealed(effect, root / effect);
+      INFO(r.conclusion);
+      INFO(diagnosis::diagnosis_json(r).substr(0, 3000));
+      CHECK(r.missing_physics == effect);
+      CHECK(r.runs_used <= 160);
+      REQUIRE(r.rmse_before > 0.0);
+      if (effect == "none") {
+        CHECK(r.rmse_after == r.rmse_before);
+      } else {
+        CHECK(r.rmse_after <= 0.7 * r.rmse_before);  // at least 30 % lower
+        REQUIRE_FALSE(r.ranking.empty());
+        CHECK(r.ranking.front().name == effect);
+        CHECK(r.ranking.front().score > 0.0);
+        CHECK_FALSE(r.ranking.front().evidence.empty());
+      }
+      const std::string json = diagnosis::diagnosis_json(r);
+      for (const char* key : {"\"missing_physics\"", "\"ranking\"", "\"rmse_before\"", "\"rmse_after\"", "\"runs_used\""})
+        CHECK(json.find(key) != std::string::npos);
+    }
+  }
+  fs::remove_all(root);
+}
+
+TEST_CASE("a [diagnosis] section with an unknown candidate is refused with the catalog's names", "[diagnosis]") {
+  const std::string text = fmt::format(R"([study]
+name = "bad"
+kind = "diagnose"
+seeds = [1]
+{}
+[diagnosis]
+candidates = ["rolling_resistance", "magnetism"]
+)",
+                                       kBase);
+  const Design d = design_from_text(text, "bad.toml");
+  try {
+    diagnosis::read_diagnosis_spec(d);
+    FAIL("no error");
+  } catch (const engine::InputError& e) {
+    const std::string m = e.what();
+    CHECK(m.find("bad.toml:") != std::string::npos);
+    CHECK(m.find("magnetism") != std::string::npos);
+    CHECK(m.find("grain_crushing") != std::string::npos);
+  }
+  const std::string unknown_key = fmt::format("[study]\nname = \"b\"\nkind = \"diagnose\"\nseeds = [1]\n{}\n[diagnosis]\nbudgetruns = 3\n", kBase);
+  CHECK_THROWS_WITH(diagnosis::read_diagnosis_spec(design_from_text(unknown_key, "b.toml")),
+                    Catch::Contains("diagnosis.budgetruns") && Catch::Contains("budget_runs"));
+}
