@@ -63,6 +63,7 @@ void run(const DiagnoseArgs& a) {
   }
   if (interrupted())
     throw ExitWith(kExitInterrupted, "interrupted: the runs finished so far are stored; run again to go on from them");
+  if (result.base.best.empty()) throw ExitWith(kExitRunFailed, "no DEM run of the base calibration succeeded");
 }
 
 }  // namespace

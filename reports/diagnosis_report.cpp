@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fmt/core.h>
+#include <nlohmann/json.hpp>
 
 #include "reports/mismatch_figure.hpp"
 #include "reports/plotter.hpp"
@@ -114,6 +115,26 @@ ReportResult write_diagnosis_report(const DiagnosisResult& r, const std::string&
   out.index_path = (fs::path(out_dir) / "index.md").string();
   write_file_atomic(out.index_path, md);
   return out;
+}
+
+std::string diagnosis_section(const results_db::ResultsDb& db, const std::string& study) {
+  const auto text = db.find_artifact(study, "diagnosis", "result");
+  if (!text) return {};
+  const auto j = nlohmann::json::parse(*text);
+  const auto d = [](const nlohmann::json& v) { return v.is_number() ? fmt::format("{:.4f}", v.get<double>()) : std::string("-"); };
+  std::string md = "**" + j.value("conclusion", std::string()) + "**\n\n";
+  md += fmt::format("- missing physics: `{}`\n- RMSE before {}, after {}; {} DEM runs\n\n",
+                    j.value("missing_physics", std::string("none")), d(j["rmse_before"]), d(j["rmse_after"]),
+                    j.value("runs_used", 0));
+  md += "| candidate | score | evidence |\n|---|---|---|\n";
+  for (const auto& c : j["ranking"])
+    md += fmt::format("| `{}` | {} | {} |\n", c.value("name", std::string()), d(c["score"]), c.value("evidence", std::string()));
+  md += "\nSignificant mismatch cells of the base answer:\n\n| sigma3 (kPa) | curve | range | bias |\n|---|---|---|---|\n";
+  for (const auto& c : j["mismatch"]["cells"])
+    if (c.value("significant", false))
+      md += fmt::format("| {:g} | {} | {} | {} |\n", c.value("confining_pressure_kPa", 0.0), c.value("curve", std::string()),
+                        c.value("range", std::string()), d(c["bias"]));
+  return md + "\n(`triaxcal diagnose --out DIR` writes the full report with figures.)\n\n";
 }
 
 }  // namespace triaxcal::reports

@@ -18,4 +18,10 @@ namespace triaxcal::reports {
 ReportResult write_diagnosis_report(const study::diagnosis::DiagnosisResult& result, const std::string& out_dir,
                                     const ReportOptions& options = {});
 
+// The diagnosis of a study as `triaxcal report` shows it, from the stored
+// artifact (kind "diagnosis", the diagnosis.json text) alone: conclusion,
+// RMSE before and after, ranking with evidence, significant mismatch cells.
+// Empty when the study has no diagnosis stored.
+std::string diagnosis_section(const results_db::ResultsDb& db, const std::string& study);
+
 }  // namespace triaxcal::reports

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "reports/calibration_report.hpp"
+#include "reports/diagnosis_report.hpp"
 #include "reports/plotter.hpp"
 #include "reports/tables.hpp"
 #include "study/analysis/interaction_plot.hpp"
@@ -316,6 +317,8 @@ ReportResult write_report(const results_db::ResultsDb& db, const study::StudyAna
   }
   if (adaptive && db.find_artifact(a.study, "calibration", "result"))
     md += "## Calibration\n\n" + calibration_section(db, a.study, (dir / "figures").string(), options, result);
+  if (adaptive)
+    if (const std::string diag = diagnosis_section(db, a.study); !diag.empty()) md += "## Diagnosis\n\n" + diag;
   result.index_path = (dir / "index.md").string();
   write_file_atomic(result.index_path, md);
   return result;

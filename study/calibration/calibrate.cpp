@@ -154,6 +154,13 @@ class Loop {
   }
 
   void surrogate_loop() {
+    // 0. Points the caller knows to be informative.
+    if (!o_.initial_points.empty()) {
+      std::vector<std::vector<double>> coded;
+      for (const auto& v : o_.initial_points)
+        if (can_afford(static_cast<int>(coded.size()) + 1)) coded.push_back(to_coded(spec_.free, v));
+      if (!coded.empty()) evaluate(coded, "given");
+    }
     // 1. Space-filling points where the stored ones are too few.
     const int wanted = spec_.initial_samples > 0 ? spec_.initial_samples : 2 * (k_ + 1);
     int missing = wanted - ok_points();
@@ -319,6 +326,14 @@ class Loop {
         r_.history.push_back(std::move(e));
       }
     }
+    // An answer on a bound is not a minimum of the misfit, only the best
+    // the bounds allow: say so, so that the bounds can be widened.
+    const auto coded_best = to_coded(spec_.free, r_.best);
+    for (std::size_t i = 0; i < spec_.free.size(); ++i)
+      if (std::abs(coded_best[i]) > 0.98)
+        r_.notes.push_back(fmt::format("{} = {:.4g} is at its {} bound: the fit may improve beyond it (widen the bounds "
+                                       "if the value is physical)",
+                                       spec_.free[i].key, r_.best[i], coded_best[i] > 0 ? "upper" : "lower"));
     if (spec_.mode == Mode::surrogate) valley();
     if (r_.runs_used >= spec_.budget_runs) r_.budget_exhausted = true;
   }

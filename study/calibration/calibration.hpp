@@ -222,6 +222,10 @@ struct CalibrateOptions {
   // Starting point (key units) for the direct mode and the first local
   // search; empty: the centre of the bounds.
   std::vector<double> start;
+  // Points (key units) evaluated before the space-filling design, in the
+  // surrogate mode (a diagnosis puts a line through the base answer along
+  // a candidate's parameter here); they count against the budget.
+  std::vector<std::vector<double>> initial_points;
   // The runs' final axial strain (the base spec's): the surrogate's strain
   // grids end at the smaller of it and each recording's last strain.
   double final_axial_strain = 0.15;

@@ -205,7 +205,13 @@ class Driver {
     const int k = static_cast<int>(base_.free.size());
     Eigen::MatrixXd J(n, 0);
     const auto x0c = calibration::to_coded(base_.free, r_.base.best);
+    const int per_probe = static_cast<int>(fitted_.size());
     for (int i = 0; i < k && !cancelled(); ++i) {
+      if (budget_left() < per_probe) {
+        r_.budget_exhausted = true;
+        r_.notes.push_back("the budget ran out during the base-direction runs");
+        break;
+      }
       auto xc = x0c;
       xc[static_cast<std::size_t>(i)] += xc[static_cast<std::size_t>(i)] > 0.5 ? -0.3 : 0.3;
       const auto e = ev0.evaluate({calibration::from_coded(base_.free, xc)}, fitted_, seed, "direction").front();
@@ -249,6 +255,12 @@ class Driver {
         continue;
       }
       if (cancelled()) break;
+      if (budget_left() < per_probe) {
+        r_.budget_exhausted = true;
+        rc.evidence = "not probed: the diagnosis budget ran out";
+        r_.ranking.push_back(rc);
+        continue;
+      }
       const CalibrationSpec sc = with_candidate(base_, c);
       calibration::DbEvaluator ev(d_, sc, db_, ex_, o_.runner, d_.name);
       std::vector<double> x = r_.base.best;
@@ -324,7 +336,20 @@ class Driver {
       sc.budget_runs = share;
       log(fmt::format("== re-calibrating with {} ({} runs at most)", rc.name, share));
       calibration::DbEvaluator ev(d_, sc, db_, ex_, o_.runner, d_.name);
-      auto res = calibration::calibrate(sc, d_.seeds, ev, calibrate_options());
+      // A line through the base answer along each of the candidate's
+      // parameters (coded -0.5, 0, +0.5, the others at the base answer):
+      // the surrogate then knows how the fit responds to the candidate
+      // where the base fit is, which a few space-filling points in a space
+      // of one more dimension do not tell it.
+      auto copts = calibrate_options();
+      for (std::size_t j = base_.free.size(); j < sc.free.size(); ++j)
+        for (double t : {-0.5, 0.0, 0.5}) {
+          auto xc = calibration::to_coded(base_.free, r_.base.best);
+          xc.resize(sc.free.size(), 0.0);
+          xc[j] = t;
+          copts.initial_points.push_back(calibration::from_coded(sc.free, xc));
+        }
+      auto res = calibration::calibrate(sc, d_.seeds, ev, copts);
       r_.runs_used += res.runs_used;
       rc.recalibrated = true;
       rc.stop_reason = res.stop_reason;
