@@ -104,22 +104,37 @@ std::vector<Evaluation> DbEvaluator::stored(const std::vector<int>& targets, con
     }
   }
   std::vector<Evaluation> out;
+  std::vector<RunSpec> reused;
   for (const auto& v : candidates) {
     bool complete = true;
     std::vector<std::pair<int, std::pair<std::uint64_t, std::string>>> keys;
+    std::vector<RunSpec> specs;
     for (int t : targets)
       for (auto seed : seeds) {
-        const auto key = run_key(spec_for(design_, spec_, spec_.targets[static_cast<std::size_t>(t)], v, seed));
-        if (!done.count(key)) complete = false;
-        keys.push_back({t, {seed, key}});
+        RunSpec r;
+        r.spec = spec_for(design_, spec_, spec_.targets[static_cast<std::size_t>(t)], v, seed);
+        r.key = run_key(r.spec);
+        r.point = next_point_;
+        for (std::size_t i = 0; i < spec_.free.size(); ++i) r.values[spec_.free[i].key] = v[i];
+        r.seed = seed;
+        r.confining_pressure_kPa = spec_.targets[static_cast<std::size_t>(t)].confining_pressure_kPa;
+        if (!done.count(r.key)) complete = false;
+        keys.push_back({t, {seed, r.key}});
+        specs.push_back(std::move(r));
       }
     if (!complete) continue;
+    ++next_point_;
+    reused.insert(reused.end(), specs.begin(), specs.end());
     Evaluation e;
     e.values = v;
     e.origin = "stored";
     for (const auto& [t, sk] : keys) e.runs.push_back(load(t, sk.first, sk.second));
     out.push_back(std::move(e));
   }
+  // Attach the reused runs to this calibration's study (all done: nothing
+  // runs), so that its report and `triaxcal query --runs` list them.
+  if (!reused.empty())
+    run_runs({study_, to_string(design_.kind), design_.text, design_.path}, reused, db_, options_, executor_);
   return out;
 }
 

@@ -43,7 +43,7 @@ std::vector<Candidate> make_catalog() {
       "the same density more dilation and a stiffer pre-peak response. Because rolling resistance also "
       "acts while a DEM specimen is prepared, the packing comes out looser, which can offset the extra "
       "dilation: compare the friction angles first.",
-      {{"material.rolling_friction", 0.0, 0.5, false, 0.3, 0.3}},
+      {{"material.rolling_friction", 0.0, 0.5, false, 0.3, 0.3, 0.0}},
       {{"material.rolling_model", "epsd2"}},
       {}});
 
@@ -65,7 +65,7 @@ std::vector<Candidate> make_catalog() {
       "In global measurements: more contraction and a smaller, later dilation (eps_v larger, that is more "
       "contractive, at the end and at its maximum), a rounder peak and less post-peak softening; the "
       "difference is mostly in eps_v, while q/sigma3 changes little.",
-      {{"boundary.platen_friction", 0.0, 1.0, false, 0.6, 0.6}},
+      {{"boundary.platen_friction", 0.0, 1.0, false, 0.6, 0.6, 0.0}},
       {},
       {{"boundary.lateral_rings", 8.0}}});
 
@@ -86,7 +86,7 @@ std::vector<Candidate> make_catalog() {
       "envelope, so phi_peak and phi_cs are raised most at the lowest pressure and hardly at the highest; "
       "a stiffer response (E50) at low pressure. A DEM specimen prepared with adhesion on also comes out "
       "looser and contracts a little more.",
-      {{"material.cohesion_kPa", 0.0, 500.0, false, 150.0, 150.0}},
+      {{"material.cohesion_kPa", 0.0, 500.0, false, 150.0, 150.0, 0.0}},
       {},
       {}});
 
@@ -110,7 +110,7 @@ std::vector<Candidate> make_catalog() {
       "A strength deficit and extra contraction that grow with confining pressure: phi_peak and psi_max "
       "fall more at high pressure than at low (a curved, concave failure envelope), eps_v at the end is "
       "more contractive, the peak comes later; little or no change at the lowest pressure.",
-      {{"material.crushing_strength_MPa", 1.0, 100.0, true, 3.0, 2.0}},
+      {{"material.crushing_strength_MPa", 1.0, 100.0, true, 3.0, 2.0, 100.0}},
       {},
       {}});
 

@@ -28,6 +28,8 @@ struct CandidateParameter {
   bool log_scale = false;      // searched in log space
   double hidden_value = 0.0;   // the value the concealed-data generator switches on
   double probe_value = 0.0;    // a clearly "on" value for a one-run signature probe from the base model
+  double off_value = 0.0;      // the value in [lower, upper] where the effect is weakest (none: 0 friction,
+                               // 0 cohesion; crushing: the strongest grains, the upper bound)
 };
 
 struct Candidate {

@@ -375,14 +375,30 @@ class Driver {
       const double m_c = mean(judged);
       rc.misfit_after = m_c;
       rc.aic_change = n_eff * std::log(m_c * m_c / (m0 * m0)) + 2.0 * extra;
-      // Beyond noise: the paired gain must exceed twice its standard error
-      // and a tenth of the base misfit (three pairs give a rough error).
-      const bool beyond_noise = gain > 2.0 * se && gain > 0.1 * m0;
+      // Beyond noise: a one-sided paired t test at 5 % (t > 2.92 with three
+      // pairs: the candidate's packings are not the base's, even at one
+      // seed, since the physics acts while the specimen is prepared), a
+      // gain of a tenth of the base misfit, and the effect really on: its
+      // calibrated strength at least a fifth of the probe's (coded distance
+      // from the effect's off value), not a sliver that only reshuffles the
+      // packing.
+      double strength = 1.0;
+      for (std::size_t j = 0; j < c.parameters.size(); ++j) {
+        const auto& p = c.parameters[j];
+        const std::vector<calibration::FreeParameter> one{{p.key, p.lower, p.upper, p.log_scale}};
+        const double off = calibration::to_coded(one, {p.off_value})[0];
+        const double probe = calibration::to_coded(one, {p.probe_value})[0];
+        const double got = calibration::to_coded(one, {res.best[base_.free.size() + j]})[0];
+        strength = std::min(strength, std::abs(got - off) / std::max(std::abs(probe - off), 1e-12));
+      }
+      const bool beyond_noise = gain > 2.92 * se && gain > 0.1 * m0 && strength >= 0.2;
       rc.evidence += fmt::format(
           "; modelled: misfit at {} replicate packings {:.4f} -> {:.4f} (paired gain {:.4f} +- {:.4f}), AIC change "
-          "{:+.1f}{}",
-          judged.size(), m0, m_c, gain, se, rc.aic_change,
-          beyond_noise ? "" : " (the gain is within the replicate scatter)");
+          "{:+.1f}, strength {:.2f} of the probe{}",
+          judged.size(), m0, m_c, gain, se, rc.aic_change, strength,
+          !beyond_noise ? (strength < 0.2 ? " (too weak to be the effect: the gain is packing noise)"
+                                          : " (the gain is within the replicate scatter)")
+                        : "");
       if (rc.aic_change < best_aic && beyond_noise) {
         best_aic = rc.aic_change;
         chosen = &rc;

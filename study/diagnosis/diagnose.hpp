@@ -28,8 +28,11 @@
 //     cells are the independent pieces of evidence), where m is the misfit
 //     at the same three replicate packings for base and candidate, and asks
 //     in addition that the paired gain (base - candidate, seed by seed)
-//     exceed twice its standard error and a tenth of the base misfit. The
-//     lowest AIC wins; the base model when no candidate passes.
+//     pass a one-sided t test at 5 % (t > 2.92 with three pairs) and exceed
+//     a tenth of the base misfit, and that the calibrated effect be on: at
+//     least a fifth of the probe's strength, measured in coded units from
+//     the parameter's off value (catalog.hpp). The lowest AIC wins; the
+//     base model when no candidate passes.
 //
 // The design's [diagnosis] section (optional):
 //   [diagnosis]

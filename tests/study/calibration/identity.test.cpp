@@ -143,5 +143,15 @@ TEST_CASE("identity: engine-made recordings at known parameters are calibrated b
       CHECK(said);
     }
   }
+  // A second calibration on the same database starts from the stored runs:
+  // with a budget of one more point it finds the first one's answer again.
+  auto again = spec;
+  again.budget_runs = 2;
+  again.replicate_seeds = 0;
+  calibration::DbEvaluator evaluator2(design, again, db, executor, {}, design.name);
+  const auto r2 = calibration::calibrate(again, design.seeds, evaluator2, options);
+  CHECK(r2.runs_reused >= 2 * 10);
+  CHECK(r2.runs_used <= 2);
+  CHECK(r2.best_misfit <= r.best_misfit);
   fs::remove_all(dir);
 }
