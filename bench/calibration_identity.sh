@@ -25,7 +25,7 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 cp "$here/designs/calibration_identity.toml" "$work/design.toml"
 "$exe" conceal "$here/designs/calibration_truth.toml" --effect none --pressures 50,100,200 --seed 11 \
-  --particles 1000 --out "$work/rec" >/dev/null
+  --particles 2000 --out "$work/rec" >/dev/null
 
 # The truth's misfit (runs stored in a scratch database, not counted).
 "$exe" calibrate "$work/design.toml" --db "$work/truth.db" --jobs "$jobs" \

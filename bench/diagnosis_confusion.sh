@@ -7,17 +7,24 @@
 # mu and E free in the base calibration. Prints the confusion matrix (truth
 # by row, the diagnosis by column), the RMSE before and after and the DEM
 # runs used per case.
-# Usage: bench/diagnosis_confusion.sh [--jobs N] [--particles N]
+# Usage: bench/diagnosis_confusion.sh [--jobs N] [--particles N] [--height MM] [--effects E1,E2,...]
+#   --height: specimen height (default the base's 80 mm; 40 mm makes H/D = 1,
+#   the short specimen in which end restraint matters); --effects: a subset
+#   of none,rolling_resistance,end_restraint,cohesion,grain_crushing.
 # Last line: correct=K/5 control_flagged=yes|no min_rmse_reduction_percent=R runs_total=N wall_s=S
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(dirname "$here")"
 jobs=2
 particles=""
+height=""
+effects_arg=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --jobs) jobs="$2"; shift 2 ;;
     --particles) particles="$2"; shift 2 ;;
+    --height) height="$2"; shift 2 ;;
+    --effects) effects_arg="$2"; shift 2 ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -27,7 +34,11 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 cp "$here/designs/diagnosis_base.toml" "$work/base.toml"
 [[ -n "$particles" ]] && sed -i "s/^particle_count = .*/particle_count = $particles/" "$work/base.toml"
+[[ -n "$height" ]] && sed -i "s/^height_mm = .*/height_mm = $height/" "$work/base.toml"
 effects=(none rolling_resistance end_restraint cohesion grain_crushing)
+[[ -n "$effects_arg" ]] && IFS=, read -r -a effects <<< "$effects_arg"
+suffix=""
+[[ -n "$height" ]] && suffix="_h$height"
 results="$here/results/diagnosis"
 mkdir -p "$results"
 start_all=$(date +%s.%N)
@@ -44,7 +55,7 @@ for e in "${effects[@]}"; do
   } > "$work/design_$e.toml"
   "$exe" diagnose "$work/design_$e.toml" --db "$work/$e.db" --jobs "$jobs" --out "$work/out_$e" \
     >"$work/log_$e.txt" 2>"$work/err_$e.txt"
-  cp "$work/out_$e/diagnosis.json" "$results/diagnosis_$e.json"
+  cp "$work/out_$e/diagnosis.json" "$results/diagnosis_$e$suffix.json"
   read -r got[$e] before[$e] after[$e] runs[$e] < <(python3 - "$work/out_$e/diagnosis.json" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
@@ -54,11 +65,11 @@ PY
   echo "truth=$e diagnosed=${got[$e]} rmse_before=${before[$e]} rmse_after=${after[$e]} runs_used=${runs[$e]}"
 done
 end_all=$(date +%s.%N)
-python3 - "$results" "${effects[@]}" <<'PY'
+python3 - "$results" "$suffix" "${effects[@]}" <<'PY'
 import json, sys
-folder, effects = sys.argv[1], sys.argv[2:]
-names = effects
-got = {e: json.load(open(f"{folder}/diagnosis_{e}.json"))["missing_physics"] for e in effects}
+folder, suffix, effects = sys.argv[1], sys.argv[2], sys.argv[3:]
+names = ["none", "rolling_resistance", "end_restraint", "cohesion", "grain_crushing"]
+got = {e: json.load(open(f"{folder}/diagnosis_{e}{suffix}.json"))["missing_physics"] for e in effects}
 w = max(len(n) for n in names) + 2
 print("confusion matrix (rows: hidden effect, columns: diagnosis)")
 print(" " * w + "".join(n[:12].rjust(14) for n in names))
@@ -66,11 +77,12 @@ for e in effects:
     print(e.ljust(w) + "".join(("1" if got[e] == n else ".").rjust(14) for n in names))
 PY
 correct=0; control_flagged=no; min_red=100; total=0
+# min_rmse_reduction_percent: over the hidden effects named correctly
 for e in "${effects[@]}"; do
   [[ "${got[$e]}" == "$e" ]] && correct=$((correct + 1))
   [[ "$e" == none && "${got[$e]}" != none ]] && control_flagged=yes
   total=$((total + runs[$e]))
-  if [[ "$e" != none ]]; then
+  if [[ "$e" != none && "${got[$e]}" == "$e" ]]; then
     red=$(awk -v b="${before[$e]}" -v a="${after[$e]}" 'BEGIN { printf "%.1f", 100 * (1 - a / b) }')
     min_red=$(awk -v m="$min_red" -v r="$red" 'BEGIN { print (r < m ? r : m) }')
   fi

@@ -24,6 +24,12 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 constexpr std::array kKeys{"candidates", "budget_runs", "leading", "min_score", "none_ratio"};
 constexpr int kJudgeSeeds = 3;
+// The least calibrated strength of an effect, relative to its probe, that
+// counts as the effect being on (diagnose.hpp). End restraint saturates
+// early (platen friction 0.09 gave most of 0.6's restraint on a short
+// specimen), so the bar is low; a concealed control's sliver of cohesion
+// (0.04 of the probe) stays below it.
+constexpr double kMinStrength = 0.1;
 
 // The misfit's view of one test as a vector: q/sigma3 over the recorded
 // peak and eps_v over the recorded range on the strain grid, each weighted
@@ -379,7 +385,7 @@ class Driver {
       // pairs: the candidate's packings are not the base's, even at one
       // seed, since the physics acts while the specimen is prepared), a
       // gain of a tenth of the base misfit, and the effect really on: its
-      // calibrated strength at least a fifth of the probe's (coded distance
+      // calibrated strength at least kMinStrength of the probe's (coded distance
       // from the effect's off value), not a sliver that only reshuffles the
       // packing.
       double strength = 1.0;
@@ -391,12 +397,12 @@ class Driver {
         const double got = calibration::to_coded(one, {res.best[base_.free.size() + j]})[0];
         strength = std::min(strength, std::abs(got - off) / std::max(std::abs(probe - off), 1e-12));
       }
-      const bool beyond_noise = gain > 2.92 * se && gain > 0.1 * m0 && strength >= 0.2;
+      const bool beyond_noise = gain > 2.92 * se && gain > 0.1 * m0 && strength >= kMinStrength;
       rc.evidence += fmt::format(
           "; modelled: misfit at {} replicate packings {:.4f} -> {:.4f} (paired gain {:.4f} +- {:.4f}), AIC change "
           "{:+.1f}, strength {:.2f} of the probe{}",
           judged.size(), m0, m_c, gain, se, rc.aic_change, strength,
-          !beyond_noise ? (strength < 0.2 ? " (too weak to be the effect: the gain is packing noise)"
+          !beyond_noise ? (strength < kMinStrength ? " (too weak to be the effect: the gain is packing noise)"
                                           : " (the gain is within the replicate scatter)")
                         : "");
       if (rc.aic_change < best_aic && beyond_noise) {

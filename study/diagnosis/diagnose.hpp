@@ -30,7 +30,7 @@
 //     in addition that the paired gain (base - candidate, seed by seed)
 //     pass a one-sided t test at 5 % (t > 2.92 with three pairs) and exceed
 //     a tenth of the base misfit, and that the calibrated effect be on: at
-//     least a fifth of the probe's strength, measured in coded units from
+//     least a tenth of the probe's strength, measured in coded units from
 //     the parameter's off value (catalog.hpp). The lowest AIC wins; the
 //     base model when no candidate passes.
 //
