@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Identity calibration benchmark (issue 6): recordings made by the engine at
-# a known truth (bench/designs/calibration_truth.toml: mu 0.45, mu_r 0.25,
-# E 150 MPa) with another seed and noise, at 50, 100 and 200 kPa, are
+# a known truth (bench/designs/calibration_truth.toml: mu 0.6, mu_r 0.15,
+# E 220 MPa) with another seed and noise, at 50, 100 and 200 kPa, are
 # calibrated back with three free parameters within 60 DEM runs, by the
 # surrogate mode and by the direct mode (NLopt BOBYQA on the DEM misfit),
 # each into a fresh database.
@@ -29,7 +29,7 @@ cp "$here/designs/calibration_identity.toml" "$work/design.toml"
 
 # The truth's misfit (runs stored in a scratch database, not counted).
 "$exe" calibrate "$work/design.toml" --db "$work/truth.db" --jobs "$jobs" \
-  --evaluate material.sliding_friction=0.45,material.rolling_friction=0.25,material.young_modulus_MPa=150 \
+  --evaluate material.sliding_friction=0.6,material.rolling_friction=0.15,material.young_modulus_MPa=220 \
   >"$work/truth.json"
 truth=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['misfit'])" "$work/truth.json")
 
@@ -69,7 +69,7 @@ echo "truth_misfit=$truth tolerance=$tol (the truth's own misfit at the calibrat
 python3 - "$work/surrogate/calibration.json" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
-truth = {"material.sliding_friction": 0.45, "material.rolling_friction": 0.25, "material.young_modulus_MPa": 150.0}
+truth = {"material.sliding_friction": 0.6, "material.rolling_friction": 0.15, "material.young_modulus_MPa": 220.0}
 for f in j["free"]:
     k = f["key"]
     print(f"  surrogate {k}: {j['parameters'][k]:.4g} (truth {truth[k]:g}); valley {f.get('valley')} identified={f.get('identified')}")

@@ -238,8 +238,12 @@ class Loop {
         else if (!(std::isfinite(got) && got < before))
           radius *= 0.5;
       }
+      // Progress is judged on the surrogate's own candidates: an exploration
+      // point is there to teach the next fit, not to improve (it halves the
+      // trust region, so explorations alone end the search through the
+      // radius rule below).
       if (std::isfinite(got) && got < before * (1.0 - spec_.tolerance)) stall = 0;
-      else ++stall;
+      else if (origin == "surrogate") ++stall;
       if (stall >= spec_.patience) {
         r_.converged = true;
         r_.stop_reason = fmt::format("the verified misfit improved by less than {:g} % in {} verifications",
