@@ -12,6 +12,7 @@
 #include "cli/exit_status.hpp"
 #include "cli/interrupt.hpp"
 #include "cli/verbs.hpp"
+#include "reports/report.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/measure/recording.hpp"
 #include "engine/protocol/triaxial_test.hpp"
@@ -41,15 +42,6 @@ engine::TriaxialSpec read_base(const std::string& path) {
   return study::read_spec_file(path);
 }
 
-void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
-  const auto tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw engine::InputError(path.string() + ": write failed");
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 void conceal(const ConcealArgs& a) {
   const engine::TriaxialSpec base = read_base(a.spec);
@@ -78,7 +70,7 @@ void conceal(const ConcealArgs& a) {
   if (!a.truth.empty()) {
     const std::filesystem::path truth_path(a.truth);
     if (truth_path.has_parent_path()) std::filesystem::create_directories(truth_path.parent_path());
-    write_text_atomically(truth_path, truth);
+    reports::write_file_atomic(std::filesystem::path(truth_path).string(), truth);
     fmt::print("wrote {}\n", a.truth);
   }
 }

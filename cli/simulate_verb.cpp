@@ -10,6 +10,7 @@
 #include "cli/interrupt.hpp"
 #include "cli/progress.hpp"
 #include "cli/verbs.hpp"
+#include "reports/report.hpp"
 #include "engine/contact/materials.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/io/packing_io.hpp"
@@ -73,15 +74,6 @@ nlohmann::json responses_json(const TriaxialResult& r) {
   return j;
 }
 
-void write_text_atomically(const std::filesystem::path& path, const std::string& text) {
-  const auto tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << text;
-    if (!out) throw engine::InputError(path.string() + ": write failed");
-  }
-  std::filesystem::rename(tmp, path);
-}
 
 struct SimulateArgs {
   std::string spec;
@@ -130,7 +122,7 @@ void simulate(const SimulateArgs& a) {
   progress.finish();
   const auto dir = std::filesystem::path(a.out);
   engine::write_recording((dir / "curve.csv").string(), to_recording(spec, r, a.spec));
-  write_text_atomically(dir / "responses.json", responses_json(r).dump(2) + "\n");
+  reports::write_file_atomic((dir / "responses.json").string(), responses_json(r).dump(2) + "\n");
   for (const auto& w : r.warnings) fmt::print(stderr, "triaxcal: warning: {}\n", w);
   fmt::print("{} particles, D/d50 = {:.1f}, porosity at shear {:.4f}, {} steps in {:.1f} s\n", r.particles,
              r.specimen_to_d50, r.porosity_consolidated, r.preparation_steps + r.shear_steps, r.wall_seconds);

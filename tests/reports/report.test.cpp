@@ -3,6 +3,8 @@
 #include "reports/report.hpp"
 
 #include <catch2/catch.hpp>
+
+#include "tests/support/files.hpp"
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -17,14 +19,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-bool starts_with(const std::string& s, const std::string& prefix) { return s.compare(0, prefix.size(), prefix) == 0; }
+using test_support::read_all;
+using test_support::starts_with;
 
 // Checks every local link of index.md; returns the number of figures (SVG + PNG).
 int check_report(const fs::path& dir) {
