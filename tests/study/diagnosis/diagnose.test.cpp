@@ -3,8 +3,9 @@
 // none, with another seed, 1.25 x the particles and measurement noise; the
 // diagnosis runs without being told. Required: each hidden effect named,
 // the control not flagged, the RMSE down by at least 30 % where an effect
-// was hidden. (bench/diagnosis_confusion.sh runs the whole catalog at a
-// larger size.)
+// was hidden. Only the leading candidate is re-calibrated here, to keep the
+// test to about two minutes (bench/diagnosis_confusion.sh runs the whole
+// catalog, two leading candidates, at a larger size.)
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -65,7 +66,7 @@ objective = "curves"
 budget_runs = 33
 [diagnosis]
 budget_runs = 160
-leading = 2
+leading = 1
 )",
                                               effect, kBase);
   const fs::path design_path = dir / "design.toml";
