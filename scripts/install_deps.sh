@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev libnlopt-cxx-dev libsqlite3-dev sqlite3 libsqlitecpp-dev
   catch2 libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev
-  libboost-math-dev gnuplot-nox
+  libboost-math-dev libssl-dev gnuplot-nox
   libopenmpi-dev openmpi-bin
 )
 

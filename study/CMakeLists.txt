@@ -4,6 +4,10 @@ file(GLOB_RECURSE STUDY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 add_library(triaxcal_study STATIC ${STUDY_SOURCES})
 target_link_libraries(triaxcal_study PUBLIC triaxcal_engine triaxcal_results_db PkgConfig::TOMLPP fmt::fmt Eigen3::Eigen nlohmann_json::nlohmann_json)
 
+# Run and packing keys (run_key.cpp): SHA-1 through OpenSSL's public EVP API.
+find_package(OpenSSL REQUIRED)
+target_link_libraries(triaxcal_study PRIVATE OpenSSL::Crypto)
+
 # Calibration (issue 6): NLopt 2.7's C++ API (nlopt.hpp).
 find_package(NLopt 2.7 REQUIRED)
 target_link_libraries(triaxcal_study PUBLIC NLopt::nlopt)

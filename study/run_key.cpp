@@ -5,10 +5,11 @@
 // honest inputs are not a concern at study sizes.
 #include "study/run_key.hpp"
 
-#include <type_traits>
+#include <array>
+#include <stdexcept>
 
 #include <fmt/core.h>
-#include <boost/uuid/detail/sha1.hpp>
+#include <openssl/evp.h>
 
 #include "engine/params/parameter_table.hpp"
 #include "engine/protocol/spec_access.hpp"
@@ -42,19 +43,16 @@ std::string keyed_text(std::string_view prefix, const engine::TriaxialSpec& spec
 }  // namespace
 
 std::string sha1_hex(std::string_view bytes) {
-  boost::uuids::detail::sha1 h;
-  h.process_bytes(bytes.data(), bytes.size());
-  boost::uuids::detail::sha1::digest_type digest;
-  h.get_digest(digest);
-  // Boost before 1.86 gives five 32-bit words, later versions 20 bytes.
-  using Element = std::remove_all_extents_t<decltype(digest)>;
+  // OpenSSL's public EVP digest interface, not a library's internal SHA-1
+  // (whose interface may change between releases). A failure is the
+  // library's, never the input's.
+  std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
+  unsigned int digest_length = 0;
+  if (EVP_Digest(bytes.data(), bytes.size(), digest.data(), &digest_length, EVP_sha1(), nullptr) != 1)
+    throw std::runtime_error("sha1_hex: OpenSSL could not compute a SHA-1 digest");
   std::string out;
-  for (const auto word : digest) {
-    if constexpr (sizeof(Element) == 1)
-      out += fmt::format("{:02x}", static_cast<unsigned>(word));
-    else
-      out += fmt::format("{:08x}", static_cast<std::uint32_t>(word));
-  }
+  out.reserve(2 * digest_length);
+  for (unsigned int i = 0; i < digest_length; ++i) out += fmt::format("{:02x}", digest[i]);
   return out;
 }
 

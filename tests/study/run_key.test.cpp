@@ -1,0 +1,37 @@
+#include "study/run_key.hpp"
+
+#include <catch2/catch.hpp>
+#include <string>
+
+#include "study/design.hpp"
+#include "study/spec_file.hpp"
+
+using namespace triaxcal;
+
+namespace {
+
+// A spec with values off the defaults in every section that reaches a key.
+engine::TriaxialSpec fixed_spec() {
+  const std::string text =
+      "[material]\nsliding_friction = 0.45\nrolling_friction = 0.1\nrolling_model = \"epsd2\"\n"
+      "[specimen]\nparticle_count = 800\nporosity = 0.4\ndiameter_mm = 39.1\n"
+      "psd = [[0.25, 0.0], [0.35, 0.5], [0.5, 1.0]]\n"
+      "[test]\nconfining_pressure_kPa = 200.0\n[run]\nseed = 3\n";
+  return study::spec_from_toml(study::parse_toml_text(text, "fixed.toml"), "fixed.toml");
+}
+
+}  // namespace
+
+TEST_CASE("sha1_hex gives the published SHA-1 of \"abc\"", "[run_key]") {
+  // FIPS 180-2, appendix A.1.
+  CHECK(study::sha1_hex("abc") == "a9993e364706816aba3e25717850c26c9cd0d89d");
+}
+
+TEST_CASE("run and packing keys of a fixed spec are those results databases already hold", "[run_key]") {
+  // Both keys were computed for this spec by the earlier SHA-1
+  // implementation; stored runs and packings are found by them, so they
+  // may change only with the canonical text's format or the engine version.
+  const auto spec = fixed_spec();
+  CHECK(study::run_key(spec) == "38c0697ea5a1b365173dc661c56da4b5e00412a3");
+  CHECK(study::packing_key(spec) == "b602a7b672e4d47144cbe84ae63d9410551da4ba");
+}
