@@ -1,5 +1,5 @@
 // `triaxcal query [--db FILE] "SELECT ..."`, `--runs STUDY`, `--responses
-// STUDY`: read the results database (DESIGN.md sections 7 and 8) without
+// STUDY`: read the results database (docs/design.md sections 7 and 8) without
 // ever writing it. The SQL lives in results_db/; this file only formats.
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,9 @@
 
 #include "cli/exit_status.hpp"
 #include "cli/verbs.hpp"
+#include "reports/csv.hpp"
 #include "results_db/results_db.hpp"
+#include "study/json_number.hpp"
 
 namespace triaxcal::cli {
 namespace {
@@ -82,35 +84,20 @@ void print_table(const QueryResult& r) {
   for (const auto& row : cells) line(row);
 }
 
-// RFC 4180: a cell with a comma, quote or line break is quoted, its quotes doubled.
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (const char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
 void print_csv(const QueryResult& r) {
-  const auto line = [](const auto& cells, const auto& text) {
-    std::string out;
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-      if (c) out += ',';
-      out += csv_cell(text(cells[c]));
-    }
-    fmt::print("{}\n", out);
-  };
-  line(r.columns, [](const std::string& s) { return s; });
-  for (const auto& row : r.rows) line(row, [](const std::optional<std::string>& s) { return s.value_or(""); });
+  fmt::print("{}\n", reports::csv_row(r.columns));
+  for (const auto& row : r.rows) {
+    std::vector<std::string> cells;
+    for (const auto& cell : row) cells.push_back(cell.value_or(""));
+    fmt::print("{}\n", reports::csv_row(cells));
+  }
 }
 
 nlohmann::ordered_json json_cell(const std::optional<std::string>& text, CellKind kind) {
   if (!text) return nullptr;
   switch (kind) {
     case CellKind::integer: return std::stoll(*text);
-    case CellKind::real: {
-      const double v = std::strtod(text->c_str(), nullptr);
-      return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);  // JSON has no inf
-    }
+    case CellKind::real: return study::number_or_null<nlohmann::ordered_json>(std::strtod(text->c_str(), nullptr));
     case CellKind::json: {
       auto j = nlohmann::ordered_json::parse(*text, nullptr, false);
       return j.is_discarded() ? nlohmann::ordered_json(*text) : j;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fmt/core.h>
 
+#include "reports/csv.hpp"
 #include "results_db/results_db.hpp"
 
 namespace triaxcal::reports {
@@ -28,13 +29,6 @@ std::size_t width(const std::string& s) {
   std::size_t n = 0;
   for (const unsigned char c : s) n += (c & 0xC0) != 0x80;
   return n;
-}
-
-std::string csv_cell(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (const char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 std::string latex_escape(const std::string& s) {
@@ -219,18 +213,11 @@ std::string to_markdown(const Table& t) {
 }
 
 std::string to_csv(const Table& t) {
-  std::string out;
-  for (std::size_t c = 0; c < t.headers.size(); ++c) {
-    if (c) out += ',';
-    out += csv_cell(t.headers[c]);
-  }
-  out += "\n";
-  for (const auto& r : t.rows) {
-    for (std::size_t c = 0; c < r.size(); ++c) {
-      if (c) out += ',';
-      out += csv_cell(r[c] == "n/a" ? "" : r[c]);
-    }
-    out += "\n";
+  std::string out = csv_row(t.headers) + "\n";
+  for (auto r : t.rows) {
+    for (auto& cell : r)
+      if (cell == "n/a") cell.clear();  // an empty cell is the missing value a CSV reader expects
+    out += csv_row(r) + "\n";
   }
   return out;
 }

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "study/analysis/coded.hpp"
+#include "study/json_number.hpp"
 
 namespace triaxcal::study {
 namespace {
@@ -18,12 +19,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 bool same_pressure(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max({std::abs(a), std::abs(b), 1.0}); }
 
-// A JSON number, or null for NaN / infinity.
-json num(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
 json vec(const Eigen::VectorXd& v) {
   json out = json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(num(v[i]));
+  for (Eigen::Index i = 0; i < v.size(); ++i) out.push_back(number_or_null(v[i]));
   return out;
 }
 
@@ -202,12 +200,12 @@ std::string surface_json(const StudyAnalysis& a, const ResponseAnalysis& r) {
                        {"kind", static_cast<int>(c.term.kind)},
                        {"i", c.term.i},
                        {"j", c.term.j},
-                       {"estimate", num(c.estimate)},
-                       {"std_error", num(c.std_error)},
-                       {"t", num(c.t)},
-                       {"p_value", num(c.p_value)},
-                       {"ci_low", num(c.ci_low)},
-                       {"ci_high", num(c.ci_high)}});
+                       {"estimate", number_or_null(c.estimate)},
+                       {"std_error", number_or_null(c.std_error)},
+                       {"t", number_or_null(c.t)},
+                       {"p_value", number_or_null(c.p_value)},
+                       {"ci_low", number_or_null(c.ci_low)},
+                       {"ci_high", number_or_null(c.ci_high)}});
     j["coefficients"] = coefs;
     j["quality"] = {{"requested_model", analysis::to_string(s.requested_order)},
                     {"model", analysis::to_string(s.order)},
@@ -215,28 +213,28 @@ std::string surface_json(const StudyAnalysis& a, const ResponseAnalysis& r) {
                     {"groups", s.n_groups},
                     {"parameters", s.n_parameters},
                     {"dof_residual", s.dof_residual},
-                    {"r2", num(s.r2)},
-                    {"r2_adj", num(s.r2_adj)},
-                    {"q2", num(s.q2)},
-                    {"press", num(s.press)},
-                    {"residual_se", num(s.residual_se)},
+                    {"r2", number_or_null(s.r2)},
+                    {"r2_adj", number_or_null(s.r2_adj)},
+                    {"q2", number_or_null(s.q2)},
+                    {"press", number_or_null(s.press)},
+                    {"residual_se", number_or_null(s.residual_se)},
                     {"has_replicates", s.has_replicates},
-                    {"pure_error_sd", num(s.pure_error_sd)},
-                    {"lack_of_fit_f", num(s.lack_of_fit_f)},
-                    {"lack_of_fit_p", num(s.lack_of_fit_p)},
+                    {"pure_error_sd", number_or_null(s.pure_error_sd)},
+                    {"lack_of_fit_f", number_or_null(s.lack_of_fit_f)},
+                    {"lack_of_fit_p", number_or_null(s.lack_of_fit_p)},
                     {"notes", s.notes}};
     json coupling = json::array();
     for (const auto& c : r.coupling)
       coupling.push_back({{"factor_i", c.factor_i},
                           {"factor_j", c.factor_j},
-                          {"interaction", num(c.interaction)},
-                          {"std_error", num(c.std_error)},
-                          {"ci_low", num(c.ci_low)},
-                          {"ci_high", num(c.ci_high)},
-                          {"p_value", num(c.p_value)},
-                          {"relative_to_main", num(c.relative_to_main)},
-                          {"range_share", num(c.range_share)},
-                          {"variance_share", num(c.variance_share)},
+                          {"interaction", number_or_null(c.interaction)},
+                          {"std_error", number_or_null(c.std_error)},
+                          {"ci_low", number_or_null(c.ci_low)},
+                          {"ci_high", number_or_null(c.ci_high)},
+                          {"p_value", number_or_null(c.p_value)},
+                          {"relative_to_main", number_or_null(c.relative_to_main)},
+                          {"range_share", number_or_null(c.range_share)},
+                          {"variance_share", number_or_null(c.variance_share)},
                           {"verdict", analysis::to_string(c.verdict)},
                           {"reason", c.reason}});
     j["coupling"] = coupling;
@@ -244,10 +242,10 @@ std::string surface_json(const StudyAnalysis& a, const ResponseAnalysis& r) {
   json sens = json::array();
   for (const auto& s : r.sensitivity)
     sens.push_back({{"factor", s.name},
-                    {"x0", num(s.x0)},
-                    {"y0", num(s.y0)},
-                    {"S", num(s.S)},
-                    {"per_range", num(s.per_range)},
+                    {"x0", number_or_null(s.x0)},
+                    {"y0", number_or_null(s.y0)},
+                    {"S", number_or_null(s.S)},
+                    {"per_range", number_or_null(s.per_range)},
                     {"rank", s.rank},
                     {"scheme", analysis::to_string(s.scheme)},
                     {"reason", s.reason}});
@@ -255,15 +253,17 @@ std::string surface_json(const StudyAnalysis& a, const ResponseAnalysis& r) {
   if (r.sobol) {
     const auto& s = *r.sobol;
     json so = {{"exact", s.exact},
-               {"mean", num(s.mean)},
-               {"variance", num(s.variance)},
+               {"mean", number_or_null(s.mean)},
+               {"variance", number_or_null(s.variance)},
                {"first_order", vec(s.first_order)},
                {"total", vec(s.total)},
                {"note", s.note}};
     json second = json::array();
     for (Eigen::Index i = 0; i < s.second_order.rows(); ++i)
       for (Eigen::Index jj = i + 1; jj < s.second_order.cols(); ++jj)
-        second.push_back({{"factor_i", a.factor_names[i]}, {"factor_j", a.factor_names[jj]}, {"S", num(s.second_order(i, jj))}});
+        second.push_back({{"factor_i", a.factor_names[i]},
+                          {"factor_j", a.factor_names[jj]},
+                          {"S", number_or_null(s.second_order(i, jj))}});
     so["second_order"] = second;
     j["sobol"] = so;
   }

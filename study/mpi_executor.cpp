@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "study/json_number.hpp"
 #include "study/spec_file.hpp"
 
 namespace triaxcal::study {
@@ -29,7 +30,6 @@ std::string receive_text(int source, int tag, MPI_Status* status_out = nullptr) 
   return text;
 }
 
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
 double number(const nlohmann::json& j) { return j.is_null() ? NAN : j.get<double>(); }
 
 std::string encode(const Finished& f) {
@@ -44,12 +44,12 @@ std::string encode(const Finished& f) {
   nlohmann::json values = nlohmann::json::array();
   for (const auto& col : f.outcome.curve.values) {
     nlohmann::json c = nlohmann::json::array();
-    for (double v : col) c.push_back(number(v));
+    for (double v : col) c.push_back(number_or_null(v));
     values.push_back(c);
   }
   j["values"] = values;
   nlohmann::json responses = nlohmann::json::object();
-  for (const auto& [k, v] : f.outcome.responses) responses[k] = number(v);
+  for (const auto& [k, v] : f.outcome.responses) responses[k] = number_or_null(v);
   j["responses"] = responses;
   j["wall_seconds"] = f.outcome.wall_seconds;
   j["particle_steps"] = f.outcome.particle_steps;

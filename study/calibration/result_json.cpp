@@ -6,11 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include "study/calibration/calibration.hpp"
+#include "study/json_number.hpp"
 
 namespace triaxcal::study::calibration {
-namespace {
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-}  // namespace
 
 std::string result_json(const CalibrationSpec& spec, const CalibrationResult& r) {
   using nlohmann::json;
@@ -42,10 +40,10 @@ std::string result_json(const CalibrationSpec& spec, const CalibrationResult& r)
     for (const auto& m : seeds) q += m.q * m.q, v += m.volumetric * m.volumetric, resp += m.responses * m.responses,
                                 tot += m.total * m.total;
     const double n = seeds.empty() ? 1.0 : static_cast<double>(seeds.size());
-    e["total"] = failed ? json(nullptr) : number(std::sqrt(tot / n));
-    e["q"] = number(std::sqrt(q / n));
-    e["volumetric"] = number(std::sqrt(v / n));
-    e["responses"] = number(std::sqrt(resp / n));
+    e["total"] = failed ? json(nullptr) : number_or_null(std::sqrt(tot / n));
+    e["q"] = number_or_null(std::sqrt(q / n));
+    e["volumetric"] = number_or_null(std::sqrt(v / n));
+    e["responses"] = number_or_null(std::sqrt(resp / n));
     e["run_keys"] = keys;
     if (failed) e["error"] = "a verification run failed";
     // Simulated against recorded responses at the answer (first seed).
@@ -55,8 +53,8 @@ std::string result_json(const CalibrationSpec& spec, const CalibrationResult& r)
         for (const auto& name : spec.responses) {
           const auto s = run.responses.find(name);
           const auto rec = target.responses.find(name);
-          sr[name] = {{"simulated", s == run.responses.end() ? json(nullptr) : number(s->second)},
-                      {"recorded", rec == target.responses.end() ? json(nullptr) : number(rec->second)}};
+          sr[name] = {{"simulated", s == run.responses.end() ? json(nullptr) : number_or_null(s->second)},
+                      {"recorded", rec == target.responses.end() ? json(nullptr) : number_or_null(rec->second)}};
         }
         break;
       }
@@ -68,7 +66,7 @@ std::string result_json(const CalibrationSpec& spec, const CalibrationResult& r)
                              {"volumetric_strain", target.curve->volumetric_strain}};
     per_test.push_back(e);
   }
-  j["misfit"] = {{"overall", r.best.empty() ? json(nullptr) : number(r.best_misfit)},
+  j["misfit"] = {{"overall", r.best.empty() ? json(nullptr) : number_or_null(r.best_misfit)},
                  {"per_test", per_test},
                  {"held_out", r.holdout_misfit ? json(*r.holdout_misfit) : json(nullptr)},
                  {"replicate_scatter", r.replicate_scatter >= 0.0 ? json(r.replicate_scatter) : json(nullptr)},
@@ -98,8 +96,8 @@ std::string result_json(const CalibrationSpec& spec, const CalibrationResult& r)
     free.push_back(f);
   }
   j["free"] = free;
-  j["valley"] = {{"threshold", number(r.valley.threshold)},
-                 {"surrogate_error", number(r.valley.surrogate_error)},
+  j["valley"] = {{"threshold", number_or_null(r.valley.threshold)},
+                 {"surrogate_error", number_or_null(r.valley.surrogate_error)},
                  {"samples", r.valley.samples},
                  {"correlation", r.valley.correlation},
                  {"combinations", r.valley.combinations},
@@ -113,8 +111,11 @@ std::string result_json(const CalibrationSpec& spec, const CalibrationResult& r)
                       {"key", run.key},
                       {"ok", run.ok},
                       {"error", run.error},
-                      {"misfit", number(run.misfit.total)}});
-    hist.push_back({{"values", e.values}, {"misfit", number(e.misfit)}, {"origin", e.origin}, {"new_runs", e.new_runs},
+                      {"misfit", number_or_null(run.misfit.total)}});
+    hist.push_back({{"values", e.values},
+                    {"misfit", number_or_null(e.misfit)},
+                    {"origin", e.origin},
+                    {"new_runs", e.new_runs},
                     {"runs", runs}});
   }
   j["history"] = hist;

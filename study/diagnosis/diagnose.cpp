@@ -14,6 +14,7 @@
 #include "study/calibration/db_evaluator.hpp"
 #include "study/design_reader.hpp"
 #include "study/diagnosis/catalog.hpp"
+#include "study/json_number.hpp"
 
 namespace triaxcal::study::diagnosis {
 namespace {
@@ -500,17 +501,16 @@ DiagnosisResult diagnose(const Design& design, const calibration::CalibrationSpe
 
 std::string diagnosis_json(const DiagnosisResult& r) {
   using nlohmann::json;
-  const auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
   json j;
   j["missing_physics"] = r.missing_physics;
   json ranking = json::array();
   for (const auto& c : r.ranking) {
-    json e = {{"name", c.name}, {"score", num(c.score)}, {"evidence", c.evidence}};
+    json e = {{"name", c.name}, {"score", number_or_null(c.score)}, {"evidence", c.evidence}};
     if (!c.not_applicable.empty()) e["not_applicable"] = c.not_applicable;
     e["recalibrated"] = c.recalibrated;
     if (c.recalibrated) {
-      e["misfit_after"] = num(c.misfit_after);
-      e["aic_change"] = num(c.aic_change);
+      e["misfit_after"] = number_or_null(c.misfit_after);
+      e["aic_change"] = number_or_null(c.aic_change);
       json p = json::object();
       for (const auto& [k, v] : c.parameters) p[k] = v;
       e["parameters"] = p;
@@ -519,14 +519,14 @@ std::string diagnosis_json(const DiagnosisResult& r) {
     ranking.push_back(e);
   }
   j["ranking"] = ranking;
-  j["rmse_before"] = num(r.rmse_before);
-  j["rmse_after"] = num(r.rmse_after);
+  j["rmse_before"] = number_or_null(r.rmse_before);
+  j["rmse_after"] = number_or_null(r.rmse_after);
   j["rmse_definition"] =
       "the calibration's verified overall misfit: RMS over tests of the normalised RMSE of q/sigma3 and eps_v on a "
       "common strain grid (calibration.json misfit.definition)";
   j["runs_used"] = r.runs_used;
   j["budget_exhausted"] = r.budget_exhausted;
-  j["replicate_scatter"] = num(r.replicate_scatter);
+  j["replicate_scatter"] = number_or_null(r.replicate_scatter);
   j["conclusion"] = r.conclusion;
   json base = json::object();
   for (std::size_t i = 0; i < r.base.best.size(); ++i) base[r.base.free[i].key] = r.base.best[i];
@@ -539,14 +539,16 @@ std::string diagnosis_json(const DiagnosisResult& r) {
   json cells = json::array();
   for (const auto& c : r.mismatch.cells)
     cells.push_back({{"confining_pressure_kPa", c.confining_pressure_kPa}, {"curve", c.curve}, {"range", c.range},
-                     {"strain_from", c.strain_from}, {"strain_to", c.strain_to}, {"bias", num(c.bias)},
-                     {"rmse", num(c.rmse)}, {"scatter", num(c.scatter)}, {"noise_floor", num(c.noise_floor)},
+                     {"strain_from", c.strain_from}, {"strain_to", c.strain_to},
+                     {"bias", number_or_null(c.bias)}, {"rmse", number_or_null(c.rmse)},
+                     {"scatter", number_or_null(c.scatter)}, {"noise_floor", number_or_null(c.noise_floor)},
                      {"significant", c.significant}});
   json resp = json::array();
   for (const auto& c : r.mismatch.responses)
     resp.push_back({{"confining_pressure_kPa", c.confining_pressure_kPa}, {"response", c.response},
-                    {"recorded", num(c.recorded)}, {"simulated", num(c.simulated)}, {"difference", num(c.difference)},
-                    {"scatter", num(c.scatter)}, {"significant", c.significant}});
+                    {"recorded", number_or_null(c.recorded)}, {"simulated", number_or_null(c.simulated)},
+                    {"difference", number_or_null(c.difference)}, {"scatter", number_or_null(c.scatter)},
+                    {"significant", c.significant}});
   j["mismatch"] = {{"cells", cells}, {"responses", resp}};
   j["notes"] = r.notes;
   return j.dump(2) + "\n";
