@@ -1,9 +1,11 @@
 #pragma once
 // The terms of a second-order polynomial in coded variables c_1..c_k
-// (DESIGN.md section 7, the baseline response surface):
+// (docs/design.md section 7, the baseline response surface):
 //   y = b_0 + sum_i b_i c_i + sum_{i<j} b_ij c_i c_j + sum_i b_ii c_i^2.
-// A reduced model keeps a subset: linear (1, c_i), or linear with the
-// two-factor interactions (1, c_i, c_i c_j).
+// A reduced model keeps a subset: linear (1, c_i), linear with the
+// two-factor interactions (1, c_i, c_i c_j), or linear with the squares
+// (1, c_i, c_i^2). The one polynomial basis of the response surfaces and
+// of the calibration surrogate (calibration/surrogate.hpp).
 #include <string>
 #include <vector>
 
@@ -11,7 +13,7 @@
 
 namespace triaxcal::study::analysis {
 
-enum class ModelOrder { linear, linear_interactions, quadratic };
+enum class ModelOrder { linear, linear_interactions, linear_squares, quadratic };
 std::string to_string(ModelOrder order);
 
 enum class TermKind { intercept, linear, interaction, square };
@@ -34,9 +36,13 @@ std::string label(const Term& t, const std::vector<std::string>& factor_names);
 
 // The candidate terms of a model order for k factors, in hierarchical order:
 // intercept, the k linear terms, the k(k-1)/2 interactions (i < j, by i then
-// j), the k squares. Terms are kept in this order when some are dropped, so
-// that an aliased pair keeps the lower-order term.
+// j), the k squares (each group only where the order has it). Terms are
+// kept in this order when some are dropped, so that an aliased pair keeps
+// the lower-order term.
 std::vector<Term> model_terms(int k, ModelOrder order);
+
+// One row of the model matrix: the terms' values at one coded point c (k values).
+Eigen::RowVectorXd model_row(const std::vector<Term>& terms, const Eigen::VectorXd& c);
 
 // The model matrix: one row per point of c (coded, n x k), one column per term.
 Eigen::MatrixXd model_matrix(const std::vector<Term>& terms, const Eigen::MatrixXd& c);

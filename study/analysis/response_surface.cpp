@@ -8,6 +8,7 @@
 
 
 #include "study/analysis/distributions.hpp"
+#include "study/analysis/least_squares.hpp"
 
 namespace triaxcal::study::analysis {
 
@@ -183,20 +184,15 @@ ResponseSurface fit_response_surface(const Samples& samples, const FitOptions& o
     return s;
   }
 
-  // Least squares by column-pivoted QR: X P = Q R, b = P R^-1 Q^T y, and
-  // (X^T X)^-1 = P R^-1 R^-T P^T (X has full column rank by construction).
+  // Ordinary least squares (least_squares.hpp); X has full column rank by
+  // construction, so the covariance and the leverages exist.
   const Eigen::MatrixXd X = model_matrix(chosen.kept, c);
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(X);
-  const Eigen::VectorXd b = qr.solve(y);
-  const Eigen::MatrixXd R = qr.matrixR().topLeftCorner(p, p).triangularView<Eigen::Upper>();
-  const Eigen::MatrixXd Rinv =
-      R.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(p, p));
-  const Eigen::MatrixXd XPRinv = (X * qr.colsPermutation()) * Rinv;
-  const Eigen::MatrixXd unscaled =
-      qr.colsPermutation() * (Rinv * Rinv.transpose()) * qr.colsPermutation().transpose();
+  const LeastSquares fit(X);
+  const Eigen::VectorXd b = fit.solve(y);
+  const Eigen::MatrixXd unscaled = fit.unscaled_covariance();
 
   s.residuals = y - X * b;
-  s.leverage = XPRinv.rowwise().squaredNorm();
+  s.leverage = fit.leverage();
   s.sse = s.residuals.squaredNorm();
   s.sst = (y.array() - y.mean()).matrix().squaredNorm();
 

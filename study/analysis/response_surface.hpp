@@ -1,5 +1,5 @@
 #pragma once
-// Response surfaces (DESIGN.md section 7, issue 5): a least-squares
+// Response surfaces (docs/design.md section 7, issue 5): a least-squares
 // polynomial in coded variables (coded.hpp) fitted to the runs of a study,
 // with the statistics a paper reports for it.
 //

@@ -1,38 +1,15 @@
 #include "study/calibration/surrogate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/core.h>
 #include <limits>
 
+#include "study/analysis/least_squares.hpp"
+
 namespace triaxcal::study::calibration {
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// Terms of a polynomial in k variables: constant, linear, then (when asked)
-// pure squares and two-factor interactions.
-std::vector<std::vector<int>> polynomial_terms(int k, bool squares, bool interactions) {
-  std::vector<std::vector<int>> t;
-  t.push_back(std::vector<int>(static_cast<std::size_t>(k), 0));
-  for (int i = 0; i < k; ++i) {
-    auto p = t.front();
-    p[static_cast<std::size_t>(i)] = 1;
-    t.push_back(p);
-  }
-  if (squares)
-    for (int i = 0; i < k; ++i) {
-      auto p = t.front();
-      p[static_cast<std::size_t>(i)] = 2;
-      t.push_back(p);
-    }
-  if (interactions)
-    for (int i = 0; i < k; ++i)
-      for (int j = i + 1; j < k; ++j) {
-        auto p = t.front();
-        p[static_cast<std::size_t>(i)] = p[static_cast<std::size_t>(j)] = 1;
-        t.push_back(p);
-      }
-  return t;
-}
 }  // namespace
 
 std::vector<double> features_of(const TestRun& run, const std::vector<double>& grid, const CalibrationSpec& spec) {
@@ -51,17 +28,6 @@ std::vector<double> features_of(const TestRun& run, const std::vector<double>& g
 CurveSurrogate::CurveSurrogate(const CalibrationSpec& spec, std::vector<int> targets,
                                std::vector<std::vector<double>> grids)
     : spec_(spec), targets_(std::move(targets)), grids_(std::move(grids)) {}
-
-Eigen::RowVectorXd CurveSurrogate::basis(const std::vector<double>& x) const {
-  Eigen::RowVectorXd b(static_cast<Eigen::Index>(powers_.size()));
-  for (std::size_t t = 0; t < powers_.size(); ++t) {
-    double v = 1.0;
-    for (std::size_t i = 0; i < x.size(); ++i)
-      for (int p = 0; p < powers_[t][i]; ++p) v *= x[i];
-    b(static_cast<Eigen::Index>(t)) = v;
-  }
-  return b;
-}
 
 bool CurveSurrogate::fit(const std::vector<Evaluation>& evaluations, const std::vector<double>& centre, double radius) {
   const int k = static_cast<int>(spec_.free.size());
@@ -100,30 +66,33 @@ bool CurveSurrogate::fit(const std::vector<Evaluation>& evaluations, const std::
   // As many terms as the points support with a few degrees of freedom to
   // spare for the noise: full quadratic, then squares without
   // interactions, then linear.
-  const int full = 1 + k + k + k * (k - 1) / 2;
-  if (points_ >= full + 3) powers_ = polynomial_terms(k, true, true);
-  else if (points_ >= 1 + 2 * k + 2) powers_ = polynomial_terms(k, true, false);
-  else powers_ = polynomial_terms(k, false, false);
+  using analysis::ModelOrder;
+  const int full = static_cast<int>(analysis::model_terms(k, ModelOrder::quadratic).size());
+  order_ = points_ >= full + 3          ? ModelOrder::quadratic
+           : points_ >= 1 + 2 * k + 2 ? ModelOrder::linear_squares
+                                      : ModelOrder::linear;
+  terms_ = analysis::model_terms(k, order_);
 
-  const Eigen::Index n = points_, p = static_cast<Eigen::Index>(powers_.size());
-  Eigen::MatrixXd X(n, p);
-  Eigen::VectorXd w = Eigen::VectorXd::Ones(n);
+  const Eigen::Index n = points_, p = static_cast<Eigen::Index>(terms_.size());
+  Eigen::MatrixXd coded(n, k);
+  analysis::LeastSquaresOptions options;
+  options.weights = Eigen::VectorXd::Ones(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     const auto& x = xs[static_cast<std::size_t>(i)];
-    X.row(i) = basis(x);
+    coded.row(i) = Eigen::Map<const Eigen::RowVectorXd>(x.data(), k);
     if (!centre.empty()) {
       double d2 = 0.0;
       for (std::size_t j = 0; j < x.size(); ++j) d2 += (x[j] - centre[j]) * (x[j] - centre[j]);
       const double r = std::max(radius, 0.25);
-      w(i) = 1.0 / (1.0 + d2 / (r * r));
+      options.weights(i) = 1.0 / (1.0 + d2 / (r * r));
     }
   }
   // A small ridge on the non-constant terms keeps nearly collinear points
   // (a local search clustering its verifications) from blowing up the fit.
-  const Eigen::MatrixXd Xw = w.asDiagonal() * X;
-  Eigen::MatrixXd A = X.transpose() * Xw;
-  for (Eigen::Index j = 1; j < p; ++j) A(j, j) += 1e-8 * std::max(1.0, A(j, j));
-  const auto solver = A.ldlt();
+  options.ridge = Eigen::VectorXd::Constant(p, 1e-8);
+  for (Eigen::Index t = 0; t < p; ++t)
+    if (terms_[static_cast<std::size_t>(t)].kind == analysis::TermKind::intercept) options.ridge(t) = 0.0;
+  const analysis::LeastSquares solver(analysis::model_matrix(terms_, coded), options);
 
   coefficients_.clear();
   usable_.clear();
@@ -137,14 +106,15 @@ bool CurveSurrogate::fit(const std::vector<Evaluation>& evaluations, const std::
         if (!std::isfinite(v)) usable[j] = false;
         Y(i, static_cast<Eigen::Index>(j)) = std::isfinite(v) ? v : 0.0;
       }
-    coefficients_.push_back(solver.solve(Xw.transpose() * Y));
+    coefficients_.push_back(solver.solve_columns(Y));
     usable_.push_back(std::move(usable));
   }
   return true;
 }
 
 double CurveSurrogate::misfit(const std::vector<double>& coded) const {
-  const Eigen::RowVectorXd b = basis(coded);
+  const Eigen::Map<const Eigen::VectorXd> point(coded.data(), static_cast<Eigen::Index>(coded.size()));
+  const Eigen::RowVectorXd b = analysis::model_row(terms_, point);
   std::vector<TestMisfit> tests;
   for (std::size_t ti = 0; ti < targets_.size(); ++ti) {
     const Target& target = spec_.targets[static_cast<std::size_t>(targets_[ti])];
@@ -166,15 +136,14 @@ double CurveSurrogate::misfit(const std::vector<double>& coded) const {
 }
 
 std::string CurveSurrogate::description() const {
-  const int k = static_cast<int>(spec_.free.size());
-  const std::string form = static_cast<int>(powers_.size()) == 1 + 2 * k + k * (k - 1) / 2 ? "quadratic with interactions"
-                           : static_cast<int>(powers_.size()) == 1 + 2 * k                 ? "quadratic without interactions"
-                                                                                           : "linear";
+  const std::string form = order_ == analysis::ModelOrder::quadratic        ? "quadratic with interactions"
+                           : order_ == analysis::ModelOrder::linear_squares ? "quadratic without interactions"
+                                                                            : "linear";
   return fmt::format(
       "per confining pressure, the curves q/sigma3 and eps_v at {} strains and the {} responses, each a least-squares "
       "{} polynomial ({} terms) in the coded free parameters, fitted to {} DEM-evaluated points; the misfit is "
       "computed from the predicted curves",
-      grids_.empty() ? 0 : grids_.front().size(), spec_.responses.size(), form, powers_.size(), points_);
+      grids_.empty() ? 0 : grids_.front().size(), spec_.responses.size(), form, terms_.size(), points_);
 }
 
 }  // namespace triaxcal::study::calibration

@@ -4,7 +4,9 @@
 // strain grid and the responses are each fitted by a least-squares
 // polynomial in the coded free parameters (quadratic with interactions when
 // the points allow it, else fewer terms), and the misfit of a candidate is
-// computed from the predicted curves exactly as for a DEM run.
+// computed from the predicted curves exactly as for a DEM run. The basis and
+// the solver are the response surfaces' (analysis/model_terms.hpp,
+// analysis/least_squares.hpp).
 //
 // Why the curves: each curve value is a smooth, nearly linear function of
 // the parameters over a calibration's range, so a quadratic fits it well
@@ -12,10 +14,12 @@
 // squares of those values, with a narrow valley and a kink at its minimum
 // that a quadratic of the misfit itself fits badly. Modelling per test
 // (per confining pressure) keeps each pressure's own dependence.
+#include <string>
 #include <vector>
 
-#include <Eigen/Dense>
+#include "study/analysis/eigen.hpp"
 
+#include "study/analysis/model_terms.hpp"
 #include "study/calibration/calibration.hpp"
 
 namespace triaxcal::study::calibration {
@@ -38,17 +42,16 @@ class CurveSurrogate {
 
   // Predicted overall misfit at coded x.
   [[nodiscard]] double misfit(const std::vector<double>& coded) const;
-  [[nodiscard]] int terms() const { return static_cast<int>(powers_.size()); }
+  [[nodiscard]] int terms() const { return static_cast<int>(terms_.size()); }
   [[nodiscard]] int points() const { return points_; }
   [[nodiscard]] std::string description() const;
 
  private:
-  [[nodiscard]] Eigen::RowVectorXd basis(const std::vector<double>& coded) const;
-
   const CalibrationSpec& spec_;
   std::vector<int> targets_;
   std::vector<std::vector<double>> grids_;
-  std::vector<std::vector<int>> powers_;      // exponent of each coded variable, per term
+  analysis::ModelOrder order_ = analysis::ModelOrder::linear;
+  std::vector<analysis::Term> terms_;         // model_terms(free parameters, order_)
   std::vector<Eigen::MatrixXd> coefficients_;  // per target: terms x features
   std::vector<std::vector<bool>> usable_;     // per target and feature: fitted (finite everywhere)
   int points_ = 0;
