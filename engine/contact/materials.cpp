@@ -6,24 +6,8 @@
 #include <string>
 
 #include "engine/core/errors.hpp"
-#include "engine/params/parameter_table.hpp"
 
 namespace triaxcal::engine {
-
-ParticleMaterial ParticleMaterial::from_table_defaults() {
-  ParticleMaterial m;
-  m.young_modulus = default_of("material.young_modulus_MPa") * 1.0e6;
-  m.poisson_ratio = default_of("material.poisson_ratio");
-  m.sliding_friction = default_of("material.sliding_friction");
-  m.rolling_friction = default_of("material.rolling_friction");
-  m.rolling_model = rolling_model_from_name(parameter("material.rolling_model").default_choice());
-  m.rolling_stiffness = rolling_stiffness_from_name(parameter("material.rolling_stiffness").default_choice());
-  m.restitution = default_of("material.restitution");
-  m.density = default_of("material.density_kg_m3");
-  m.cohesion = default_of("material.cohesion_kPa") * 1.0e3;
-  m.crushing_strength = default_of("material.crushing_strength_MPa") * 1.0e6;
-  return m;
-}
 
 namespace {
 void require(bool ok, const std::string& what) {

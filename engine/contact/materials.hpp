@@ -20,8 +20,7 @@ struct ParticleMaterial {
   double cohesion = 0.0;           // inter-particle adhesion c [Pa]; F_a = c pi R*²
   double crushing_strength = 0.0;  // sigma_c [Pa], caps kn dn at sigma_c 4 R*²; 0 = no cap
 
-  // Defaults of the parameter table (material.*), converted to SI.
-  static ParticleMaterial from_table_defaults();
+  // The parameter table's defaults, in SI: TriaxialSpec::from_table_defaults().material.
 };
 
 struct WallMaterial {

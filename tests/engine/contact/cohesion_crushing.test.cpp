@@ -333,7 +333,7 @@ TEST_CASE("the energy budget counts the capped spring and the adhesion", "[conta
 }
 
 TEST_CASE("off by default: zero cohesion and zero strength leave the law as it was", "[contact][cohesion][crushing]") {
-  const ParticleMaterial d = ParticleMaterial::from_table_defaults();
+  const ParticleMaterial d = TriaxialSpec::from_table_defaults().material;
   CHECK(d.cohesion == 0.0);
   CHECK(d.crushing_strength == 0.0);
   const ContactCoefficients c = particle_pair_coefficients(base_material());

@@ -9,6 +9,7 @@
 
 #include "engine/contact/hertz_mindlin.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/protocol/triaxial_spec.hpp"
 
 using namespace triaxcal::engine;
 using Catch::Matchers::Contains;
@@ -18,14 +19,15 @@ constexpr double not_a_number = std::numeric_limits<double>::quiet_NaN();
 constexpr double infinite = std::numeric_limits<double>::infinity();
 }  // namespace
 
-TEST_CASE("a valid particle material passes and combines as in DESIGN.md", "[contact][materials][input]") {
+TEST_CASE("a valid particle material passes and combines as in docs/design.md section 3",
+          "[contact][materials][input]") {
   ParticleMaterial m;
   CHECK_NOTHROW(validate(m));
   const ContactCoefficients c = particle_pair_coefficients(m);
   CHECK(c.e_star == Approx(hertz::effective_young(m.young_modulus, m.poisson_ratio, m.young_modulus, m.poisson_ratio)));
   CHECK(c.beta == Approx(hertz::damping_beta(m.restitution)));
   CHECK(c.friction == m.sliding_friction);
-  CHECK_NOTHROW(validate(ParticleMaterial::from_table_defaults()));
+  CHECK_NOTHROW(validate(TriaxialSpec::from_table_defaults().material));
 }
 
 TEST_CASE("bad particle material values throw InputError naming the field", "[contact][materials][input]") {

@@ -144,3 +144,65 @@ TEST_CASE("spec_access rejects what it cannot set, naming the key", "[spec]") {
   // A rejected value leaves the spec as it was.
   CHECK(spec.material.poisson_ratio == default_of("material.poisson_ratio"));
 }
+
+namespace {
+
+// Every numeric key's value in its own units, and every choice key's.
+std::vector<double> numeric_readings(const TriaxialSpec& spec) {
+  std::vector<double> v;
+  for (const auto& p : parameter_table())
+    if (p.numeric()) v.push_back(get_parameter(spec, p.key));
+  return v;
+}
+std::vector<std::string> choice_readings(const TriaxialSpec& spec) {
+  std::vector<std::string> v;
+  for (const auto& p : parameter_table())
+    if (p.kind == ParameterKind::choice) v.push_back(get_choice(spec, p.key));
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("every table key reaches a member of its own through the key map", "[spec]") {
+  // Setting one key to a value off its default changes that key's reading
+  // and no other: two keys mapped to one member would show here.
+  const auto defaults = TriaxialSpec::from_table_defaults();
+  const auto numeric_before = numeric_readings(defaults);
+  const auto choices_before = choice_readings(defaults);
+  std::size_t numeric_index = 0, choice_index = 0;
+  for (const auto& p : parameter_table()) {
+    INFO(p.key);
+    auto spec = defaults;
+    auto expected_numeric = numeric_before;
+    auto expected_choices = choices_before;
+    if (p.numeric()) {
+      const double other = p.default_value == p.max ? p.min : p.max;
+      set_parameter(spec, p.key, other);
+      expected_numeric[numeric_index++] = other;
+    } else if (p.kind == ParameterKind::choice) {
+      const std::string other(p.choices[(static_cast<std::size_t>(p.default_value) + 1) % p.choices.size()]);
+      set_choice(spec, p.key, other);
+      expected_choices[choice_index++] = other;
+    } else {
+      continue;  // the psd table is read by the spec reader, not the key map
+    }
+    CHECK(numeric_readings(spec) == expected_numeric);
+    CHECK(choice_readings(spec) == expected_choices);
+  }
+  CHECK(numeric_index == numeric_before.size());
+  CHECK(choice_index == choices_before.size());
+}
+
+TEST_CASE("the key map converts units once: TriaxialSpec's SI initializers read back as the table's defaults",
+          "[spec]") {
+  // TriaxialSpec's member initializers are written in SI by hand (0.0391 m,
+  // 1e5 Pa, 1e8 Pa); read through the key map they must give the table's
+  // defaults in the keys' units. A conversion missing or applied twice, or
+  // an initializer that drifted from the table, fails here.
+  const TriaxialSpec initialized{};
+  for (const auto& p : parameter_table()) {
+    INFO(p.key);
+    if (p.numeric()) CHECK(get_parameter(initialized, p.key) == p.default_value);
+    if (p.kind == ParameterKind::choice) CHECK(get_choice(initialized, p.key) == p.default_choice());
+  }
+}
