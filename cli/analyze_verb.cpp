@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli/exit_status.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/verbs.hpp"
 #include "reports/tables.hpp"
 #include "results_db/results_db.hpp"
@@ -26,6 +27,7 @@ void run_analyze(const AnalyzeOptions& o) {
   if (!std::filesystem::exists(o.db)) throw std::runtime_error(o.db + ": no such database");
   auto db = results_db::ResultsDb::open(o.db);
   const auto a = study::analyze_study(db, o.study);
+  stop_if_interrupted("interrupted: no analysis stored");
   const int stored = study::store_analysis(db, a);
   fmt::print("study {} ({}): {} runs, {} done, {} failed, {} other\n", a.study, study::to_string(a.design.kind),
              a.runs_total, a.runs_done, a.runs_failed, a.runs_other);

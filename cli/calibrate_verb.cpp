@@ -23,6 +23,9 @@
 namespace triaxcal::cli {
 namespace {
 
+constexpr const char* kInterruptedMessage =
+    "interrupted: the runs finished so far are stored, no calibration written; run again to go on from them";
+
 struct CalibrateArgs {
   std::string design;
   std::string db = "results.db";
@@ -65,6 +68,7 @@ void evaluate_point(const CalibrateArgs& a, const study::Design& design, const s
   }
   j["misfit"] = fitted.empty() ? nlohmann::json() : nlohmann::json(study::calibration::overall_misfit(fitted));
   j["runs_used"] = e.new_runs;
+  stop_if_interrupted(kInterruptedMessage);
   fmt::print("{}\n", j.dump(2));
 }
 
@@ -100,6 +104,9 @@ void run(const CalibrateArgs& a) {
   copts.log = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
   copts.final_axial_strain = design.base.final_axial_strain;
   const auto result = study::calibration::calibrate(spec, design.seeds, evaluator, copts);
+  // An interrupted calibration has no answer: nothing is stored or written
+  // but the runs themselves, so running again goes on from them.
+  stop_if_interrupted(kInterruptedMessage);
   const std::string json = study::calibration::result_json(spec, result);
   db.store_artifact(design.name, "calibration", "result", json);
 
@@ -125,8 +132,7 @@ void run(const CalibrateArgs& a) {
     fmt::print("report: {}\n", rep.index_path);
     for (const auto& n : rep.notes) fmt::print("  note: {}\n", n);
   }
-  if (interrupted())
-    throw ExitWith(kExitInterrupted, "interrupted: the runs finished so far are stored; run again to go on from them");
+  stop_if_interrupted(kInterruptedMessage);
   if (result.best.empty()) throw ExitWith(kExitRunFailed, "no DEM run succeeded: no calibration");
 }
 

@@ -57,10 +57,11 @@ void conceal(const ConcealArgs& a) {
         base, a.options, [] { return interrupted(); },
         [](const std::string& line) { fmt::print(stderr, "triaxcal: conceal: {}\n", line); });
   } catch (const engine::RunCancelled&) {
-    throw ExitWith(kExitInterrupted, "interrupted: nothing written to " + a.out);
+    throw ExitWith(interrupted_exit_status(), "interrupted: nothing written to " + a.out);
   } catch (const engine::SimulationError& e) {
     throw ExitWith(kExitRunFailed, std::string("simulation failed: ") + e.what());
   }
+  stop_if_interrupted("interrupted: nothing written to " + a.out);
   const std::filesystem::path dir(a.out);
   std::filesystem::create_directories(dir);
   for (const auto& r : recordings) {

@@ -50,6 +50,10 @@ void run(const DiagnoseArgs& a) {
   if (gethostname(host, sizeof host - 1) == 0) options.runner.host = host;
   options.log = [](const std::string& line) { fmt::print(stderr, "{}\n", line); };
   const auto result = study::diagnosis::diagnose(design, cal, spec, db, executor, options);
+  // An interrupted diagnosis has no verdict: nothing is stored or written
+  // but the runs themselves, so running again goes on from them.
+  stop_if_interrupted(
+      "interrupted: the runs finished so far are stored, no diagnosis written; run again to go on from them");
   const std::string json = study::diagnosis::diagnosis_json(result);
   db.store_artifact(design.name, "diagnosis", "result", json);
   fmt::print("diagnosis {}: {}\n", design.name, result.conclusion);
@@ -61,8 +65,8 @@ void run(const DiagnoseArgs& a) {
     fmt::print("report: {}\n", rep.index_path);
     for (const auto& n : rep.notes) fmt::print("  note: {}\n", n);
   }
-  if (interrupted())
-    throw ExitWith(kExitInterrupted, "interrupted: the runs finished so far are stored; run again to go on from them");
+  stop_if_interrupted(
+      "interrupted: the runs finished so far are stored, no diagnosis written; run again to go on from them");
   if (result.base.best.empty()) throw ExitWith(kExitRunFailed, "no DEM run of the base calibration succeeded");
 }
 

@@ -8,7 +8,7 @@ namespace triaxcal::cli {
 
 inline constexpr int kExitInputError = 2;    // bad file, key or value
 inline constexpr int kExitRunFailed = 3;     // a simulation could not finish
-inline constexpr int kExitInterrupted = 130; // Ctrl-C (128 + SIGINT)
+// After SIGINT or SIGTERM: 128 + the signal (cli/interrupt.hpp).
 
 class ExitWith : public std::runtime_error {
  public:

@@ -1,10 +1,11 @@
-// triaxcal: one executable, one verb per job (DESIGN.md section 8).
+// triaxcal: one executable, one verb per job (docs/design.md section 8).
 // Every error reaches the user as one line on stderr and a non-zero exit.
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <fmt/core.h>
 
 #include "cli/exit_status.hpp"
+#include "cli/interrupt.hpp"
 #include "cli/verbs.hpp"
 #include "engine/core/errors.hpp"
 #include "engine/version.hpp"
@@ -25,8 +26,12 @@ int main(int argc, char** argv) {
   triaxcal::cli::add_calibrate_verb(app);
   triaxcal::cli::add_diagnose_verb(app);
 
+  // Every verb treats SIGTERM as Ctrl-C; a verb that does not poll the flag
+  // finishes its (short) work and the process still ends as interrupted.
+  triaxcal::cli::install_interrupt_handler();
   try {
     app.parse(argc, argv);
+    triaxcal::cli::stop_if_interrupted("interrupted");
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   } catch (const triaxcal::cli::ExitWith& e) {
@@ -36,6 +41,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "triaxcal: error: %s\n", e.what());
     return 2;
   } catch (const std::exception& e) {
+    // A failure that follows an interruption (runs stopped mid-way) is the
+    // interruption's consequence: report it as such, with its exit status.
+    if (triaxcal::cli::interrupted()) {
+      std::fprintf(stderr, "triaxcal: interrupted: %s\n", e.what());
+      return triaxcal::cli::interrupted_exit_status();
+    }
     std::fprintf(stderr, "triaxcal: error: %s\n", e.what());
     return 1;
   }

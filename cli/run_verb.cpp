@@ -122,8 +122,7 @@ void run(const RunArgs& a) {
              duration_text(r.wall_seconds));
   fmt::print("database {}: {:.2f} % of the wall time in the database\n", a.db,
              r.wall_seconds > 0 ? 100.0 * r.database_seconds / r.wall_seconds : 0.0);
-  if (interrupted())
-    throw ExitWith(kExitInterrupted, "interrupted: finished runs are stored; run the design again to complete it");
+  stop_if_interrupted("interrupted: finished runs are stored; run the design again to complete it");
   if (r.failed > 0 || r.skipped_failed > 0)
     throw ExitWith(kExitRunFailed, fmt::format("{} runs failed: see `triaxcal query --runs {}`", r.failed + r.skipped_failed,
                                                design.name));

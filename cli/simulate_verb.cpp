@@ -1,5 +1,5 @@
 // `triaxcal simulate SPEC.toml --out DIR`: one drained triaxial test.
-// Writes DIR/curve.csv (recording format, DESIGN.md section 6) and
+// Writes DIR/curve.csv (recording format, docs/design.md section 6) and
 // DIR/responses.json, each atomically, only once the run has finished.
 #include <filesystem>
 #include <fmt/core.h>
@@ -18,6 +18,7 @@
 #include "engine/measure/responses.hpp"
 #include "engine/protocol/triaxial_test.hpp"
 #include "engine/version.hpp"
+#include "study/json_number.hpp"
 #include "study/spec_file.hpp"
 
 namespace triaxcal::cli {
@@ -45,13 +46,11 @@ engine::Recording to_recording(const TriaxialSpec& spec, const TriaxialResult& r
   return rec;
 }
 
-nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
-
 nlohmann::json responses_json(const TriaxialResult& r) {
   nlohmann::json j;
   for (const auto& [name, value] : engine::named_values(engine::compute_responses(r.curve)))
-    j[name] = number_or_null(value);
-  j["inertial_number_max"] = number_or_null(r.inertial_number_max);
+    j[name] = study::number_or_null(value);
+  j["inertial_number_max"] = study::number_or_null(r.inertial_number_max);
   j["particles"] = r.particles;
   j["steps"] = r.preparation_steps + r.shear_steps;
   j["preparation_steps"] = r.preparation_steps;
@@ -114,12 +113,13 @@ void simulate(const SimulateArgs& a) {
     r = engine::run_triaxial_test(spec, options);
   } catch (const engine::RunCancelled&) {
     progress.finish();
-    throw ExitWith(kExitInterrupted, "interrupted: nothing written to " + a.out);
+    throw ExitWith(interrupted_exit_status(), "interrupted: nothing written to " + a.out);
   } catch (const engine::SimulationError& e) {
     progress.finish();
     throw ExitWith(kExitRunFailed, std::string("simulation failed: ") + e.what());
   }
   progress.finish();
+  stop_if_interrupted("interrupted: nothing written to " + a.out);
   const auto dir = std::filesystem::path(a.out);
   engine::write_recording((dir / "curve.csv").string(), to_recording(spec, r, a.spec));
   reports::write_file_atomic((dir / "responses.json").string(), responses_json(r).dump(2) + "\n");
