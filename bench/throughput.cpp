@@ -1,5 +1,5 @@
 // Throughput benchmark: the dense triaxial shear phase of
-// ../shared/peers/liggghts/in.triax on the shared 8,000-sphere packing.
+// bench/peers/shear.liggghts on bench/peers/reference_packing.txt (8,000 spheres).
 // Same material, dt = 2e-6 s, axial strain rate 1/s, lateral servo walls at
 // 100 kPa, warm-up then timed steps. Prints particle-timesteps per second.
 #include <CLI/CLI.hpp>
@@ -15,7 +15,7 @@
 using namespace triaxcal::engine;
 
 int main(int argc, char** argv) {
-  CLI::App app{"triaxcal engine throughput on the shared LIGGGHTS benchmark"};
+  CLI::App app{"triaxcal engine throughput on the LIGGGHTS benchmark workload"};
   std::string packing_path;
   std::string rolling = "none";
   int threads = 1;

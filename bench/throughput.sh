@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Throughput on the shared LIGGGHTS benchmark workload (../shared/peers):
-# 8,000 spheres, dense triaxial shear, dt = 2e-6 s, 500 warm-up and 10,000
-# timed steps. Usage: bench/throughput.sh [--rolling none|epsd2] [--threads N]
+# Throughput on the LIGGGHTS benchmark workload (bench/peers/shear.liggghts on
+# bench/peers/reference_packing.txt): 8,000 spheres, dense triaxial shear,
+# dt = 2e-6 s, 500 warm-up and 10,000 timed steps. Usage: bench/throughput.sh [--rolling none|epsd2] [--threads N]
 # Last line: particle_steps_per_s=X
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -15,7 +15,7 @@ while [ $# -gt 0 ]; do
     *) echo "throughput.sh: unknown option $1 (use --rolling none|epsd2, --threads N, --steps N)" >&2; exit 2 ;;
   esac
 done
-packing="${TRIAXCAL_PACKING:-$root/../shared/peers/common/packing.txt}"
+packing="${TRIAXCAL_PACKING:-$here/peers/reference_packing.txt}"
 [ -f "$packing" ] || { echo "throughput.sh: packing not found: $packing (set TRIAXCAL_PACKING)" >&2; exit 2; }
 bash "$root/scripts/build.sh" >/dev/null
 exec "$root/build/bench/triaxcal_bench_throughput" --packing "$packing" --rolling "$rolling" \

@@ -10,22 +10,23 @@
 # platen moves at 1/s * H0, the two remaining lateral walls are
 # servo-controlled to sigma3 on their current area.
 #
-# Packings: (a) `shared`, ../shared/peers/common/packing.txt (8,000 spheres,
-# dt = 2e-6 s); (b) `triaxcal`, 8,000 spheres that triaxcal grows and
+# Packings: (a) `reference`, bench/peers/reference_packing.txt (8,000 spheres,
+# dt = 2e-6 s; the reference input is bench/peers/shear.liggghts with its
+# defaults: proportional servo kp 1, ki 0); (b) `triaxcal`, 8,000 spheres that triaxcal grows and
 # consolidates to sigma3 and exports (`simulate --export-packing`), run at
 # 0.14347 of its Rayleigh step. triaxcal loads along z, LIGGGHTS (as the
-# shared input) along y: peers.py rotates the packings between the frames.
+# reference input) along y: peers.py rotates the packings between the frames.
 #
 # Like-for-like settings (the agreement verdict), found by the diagnostics:
 #   - LIGGGHTS' servo gets an integral term (kp 1, ki 1000, vel_max 0.2):
-#     with the shared input's proportional servo (kp 1, ki 0) the wall force
+#     with the reference input's proportional servo (kp 1, ki 0) the wall force
 #     lags by (wall speed / vel_max) and sigma3 drifts up to ~112 kPa while
 #     the specimen dilates. triaxcal's servo is PI already.
 #   - triaxcal's epsd2 uses material.rolling_stiffness = "liggghts"
 #     (kr = kt R*^2, what LIGGGHTS 3.8 computes; the epsd2 probe below
-#     measures it); DESIGN.md's default is "ai2011" (kr = 2.25 kn mu_r^2 R*^2).
-# Diagnostics (shared packing) rerun one side with the other setting:
-# LIGGGHTS with the shared input's servo, triaxcal with ai2011.
+#     measures it); the default of docs/design.md section 3 is "ai2011" (kr = 2.25 kn mu_r^2 R*^2).
+# Diagnostics (reference packing) rerun one side with the other setting:
+# LIGGGHTS with the reference input's servo, triaxcal with ai2011.
 #
 # Outputs under bench/peers/work/ (PEERS_WORK): <packing>_<rolling>/ and
 # diagnostics/<name>/ each with compare.{png,svg} (q/sigma3 and eps_v
@@ -33,13 +34,12 @@
 # all from `triaxcal responses` on recording-format CSVs, so one function
 # measures both engines) and the runs; summary.md collects them.
 #
-# Throughput: separate fixed-step runs of the shared packing, rolling none,
-# 500 warm-up + 10,000 timed steps (as bench/throughput.sh and the shared
-# run.sh), 1 core (LIGGGHTS 1 MPI rank, triaxcal 1 thread) and 2 cores
+# Throughput: separate fixed-step runs of the reference packing, rolling none,
+# 500 warm-up + 10,000 timed steps (as bench/throughput.sh), 1 core (LIGGGHTS 1 MPI rank, triaxcal 1 thread) and 2 cores
 # (2 ranks, 2 threads), engines alternating, best of --reps. The 10 % runs
 # (1 core each) print their own throughput too.
 #
-# Usage: bench/peers/compare.sh [--strain 0.10] [--packings "shared triaxcal"]
+# Usage: bench/peers/compare.sh [--strain 0.10] [--packings "reference triaxcal"]
 #          [--rolling "none epsd2"] [--no-diagnostics] [--no-throughput]
 #          [--reps 2] [--cores 1] [--kp 1.0] [--ki 1000]
 #          [--rolling-stiffness liggghts|ai2011]
@@ -49,10 +49,10 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
-shared="$root/../shared/peers"
+reference_packing="$here/reference_packing.txt"
 work="${PEERS_WORK:-$here/work}"
 
-strain=0.10; packings="shared triaxcal"; rolling_models="none epsd2"
+strain=0.10; packings="reference triaxcal"; rolling_models="none epsd2"
 diagnostics=1; do_throughput=1; reps=2; cores=1
 kp=1.0; ki=1000; stiffness=liggghts
 args=("$@")
@@ -182,12 +182,12 @@ neighbor_skin_fraction = 0.4
 output_rows = $5
 EOF
 }
-need_shared=0
-case " $packings " in *" shared "*) need_shared=1 ;; esac
-[ "$do_throughput" = 1 ] && need_shared=1
-if [ "$need_shared" = 1 ]; then
-  cp "$shared/common/packing.txt" "$work/packings/shared.liggghts.txt"
-  py rotate "$work/packings/shared.liggghts.txt" "$work/packings/shared.triaxcal.txt"
+need_reference=0
+case " $packings " in *" reference "*) need_reference=1 ;; esac
+[ "$do_throughput" = 1 ] && need_reference=1
+if [ "$need_reference" = 1 ]; then
+  cp "$reference_packing" "$work/packings/reference.liggghts.txt"
+  py rotate "$work/packings/reference.liggghts.txt" "$work/packings/reference.triaxcal.txt"
 fi
 case " $packings " in *" triaxcal "*)
   # Grown without friction in a 29 mm box, consolidated to sigma3 (dense).
@@ -202,13 +202,13 @@ case " $packings " in *" triaxcal "*)
   py unrotate "$work/packings/triaxcal.triaxcal.txt" "$work/packings/triaxcal.liggghts.txt" ;;
 esac
 for p in $packings; do
-  [ "$p" = shared ] || [ "$p" = triaxcal ] || { echo "compare.sh: unknown packing $p (shared, triaxcal)" >&2; exit 2; }
+  [ "$p" = reference ] || [ "$p" = triaxcal ] || { echo "compare.sh: unknown packing $p (reference, triaxcal)" >&2; exit 2; }
 done
 
-# Time step and step count of a packing: the shared one at the shared
-# input's 2e-6 s, the generated one at 0.14347 of its Rayleigh step.
+# Time step and step count of a packing: the reference one at the
+# reference input's 2e-6 s, the generated one at 0.14347 of its Rayleigh step.
 timing() {  # sets dt, frac, steps, rows for packing $1
-  if [ "$1" = shared ]; then
+  if [ "$1" = reference ]; then
     dt=2e-6; frac=$(py fraction "$work/packings/$1.triaxcal.txt" $dt $E $NU $RHO)
   else
     frac=0.14347; dt=$(py timestep "$work/packings/$1.triaxcal.txt" $frac $E $NU $RHO)
@@ -277,26 +277,26 @@ for p in $packings; do
 done
 
 # --- diagnostics --------------------------------------------------------------
-case " $packings " in *" shared "*) ;; *) diagnostics=0 ;; esac
+case " $packings " in *" reference "*) ;; *) diagnostics=0 ;; esac
 if [ "$diagnostics" = 1 ]; then
-  echo "## Diagnostics (shared packing)" >> "$summary"; echo >> "$summary"
+  echo "## Diagnostics (reference packing)" >> "$summary"; echo >> "$summary"
   for r in $rolling_models; do
-    # The shared input's servo: proportional only (kp 1, ki 0).
+    # The reference input's servo: proportional only (kp 1, ki 0).
     dir="$work/diagnostics/servo_$r"; rm -rf "$dir"; mkdir -p "$dir"; : > "$dir/runs.txt"
-    cp "$work/shared_$r/triaxcal."{csv,json} "$work/shared_$r/liggghts."{csv,json} "$dir/"
-    sed -n "/^triaxcal:/p; /^liggghts:/p" "$work/shared_$r/runs.txt" >> "$dir/runs.txt"
-    say "diagnostics: LIGGGHTS with the shared input's servo (kp 1, ki 0), rolling $r"
-    run_liggghts "$dir" liggghts_kp_only shared "$r" 1.0 0
+    cp "$work/reference_$r/triaxcal."{csv,json} "$work/reference_$r/liggghts."{csv,json} "$dir/"
+    sed -n "/^triaxcal:/p; /^liggghts:/p" "$work/reference_$r/runs.txt" >> "$dir/runs.txt"
+    say "diagnostics: LIGGGHTS with the reference input's servo (kp 1, ki 0), rolling $r"
+    run_liggghts "$dir" liggghts_kp_only reference "$r" 1.0 0
     report "$dir" "servo, rolling $r: LIGGGHTS kp 1 ki 0 vs ki $ki" triaxcal=triaxcal \
       "LIGGGHTS ki $ki"=liggghts "LIGGGHTS ki 0"=liggghts_kp_only
   done
   case " $rolling_models " in *" epsd2 "*)
     other=ai2011; [ "$stiffness" = ai2011 ] && other=liggghts
     dir="$work/diagnostics/rolling_stiffness"; rm -rf "$dir"; mkdir -p "$dir"; : > "$dir/runs.txt"
-    cp "$work/shared_epsd2/triaxcal."{csv,json} "$work/shared_epsd2/liggghts."{csv,json} "$dir/"
-    sed -n "/^triaxcal:/p; /^liggghts:/p" "$work/shared_epsd2/runs.txt" >> "$dir/runs.txt"
+    cp "$work/reference_epsd2/triaxcal."{csv,json} "$work/reference_epsd2/liggghts."{csv,json} "$dir/"
+    sed -n "/^triaxcal:/p; /^liggghts:/p" "$work/reference_epsd2/runs.txt" >> "$dir/runs.txt"
     say "diagnostics: triaxcal epsd2 with rolling_stiffness = $other"
-    run_triaxcal "$dir" "triaxcal_$other" shared epsd2 "$other"
+    run_triaxcal "$dir" "triaxcal_$other" reference epsd2 "$other"
     report "$dir" "epsd2 rolling stiffness: triaxcal $other vs $stiffness" "triaxcal $stiffness"=triaxcal \
       "triaxcal $other"="triaxcal_$other" "LIGGGHTS 3.8"=liggghts ;;
   esac
@@ -306,8 +306,8 @@ fi
 r1=nan; r2=nan
 if [ "$do_throughput" = 1 ]; then
   tdir="$work/throughput"; rm -rf "$tdir"; mkdir -p "$tdir"
-  py liggghts-inputs "$work/packings/shared.liggghts.txt" "$tdir" > /dev/null
-  head="throughput: shared packing, rolling none, $thr_warm warm-up + $thr_steps timed steps, best of $reps"
+  py liggghts-inputs "$work/packings/reference.liggghts.txt" "$tdir" > /dev/null
+  head="throughput: reference packing, rolling none, $thr_warm warm-up + $thr_steps timed steps, best of $reps"
   echo; echo "$head"
   { echo "## Throughput"; echo; echo "$head (particle-timesteps per second):"; echo; } >> "$summary"
   declare -A best=([l1]=0 [l2]=0 [t1]=0 [t2]=0)
@@ -316,7 +316,7 @@ if [ "$do_throughput" = 1 ]; then
       (cd "$tdir" && mpi $n liggghts -in "$here/shear.liggghts" -var NWARM $thr_warm -var NSTEPS $thr_steps \
          -var THERMO 1000 -var KP "$kp" -var KI "$ki" -log log_np${n}_r$rep > out_np${n}_r$rep 2>&1)
       l=$(py throughput "$tdir/log_np${n}_r$rep" | cut -d' ' -f1)
-      t=$("$bench_bin" --packing "$work/packings/shared.liggghts.txt" --rolling none --threads $n \
+      t=$("$bench_bin" --packing "$work/packings/reference.liggghts.txt" --rolling none --threads $n \
             --warmup $thr_warm --steps $thr_steps | tee "$tdir/triaxcal_t${n}_r$rep.txt" |
           sed -n 's/^particle_steps_per_s=//p')
       line="rep $rep, $n core(s): LIGGGHTS $l ($n MPI rank(s)), triaxcal $t ($n thread(s))"

@@ -1,7 +1,7 @@
 #pragma once
 // Packings as text: one sphere a line `x y z r` in metres, `#` comment
 // lines, and an optional `# walls xmin xmax ymin ymax zmin zmax` header
-// (the format of ../shared/peers/common/packing.txt).
+// (the format of bench/peers/reference_packing.txt).
 #include <array>
 #include <optional>
 #include <string>

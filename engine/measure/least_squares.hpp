@@ -1,8 +1,8 @@
 #pragma once
 // Straight-line least-squares fits over a range of points: the robust
 // derivative the responses use on recorded curves, whose volume gauge moves
-// in steps and whose axial strain repeats or steps back (DESIGN.md
-// section 5; ../shared/data/README.md).
+// in steps and whose axial strain repeats or steps back (docs/design.md
+// section 5; designs/data/dobrany_sand_cid/README.md).
 #include <cmath>
 #include <cstddef>
 #include <limits>

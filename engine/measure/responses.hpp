@@ -1,5 +1,5 @@
 #pragma once
-// The macroscopic responses of a drained triaxial test (DESIGN.md
+// The macroscopic responses of a drained triaxial test (docs/design.md
 // section 5), computed by one function from a TestCurve, so a simulation
 // and a laboratory recording are measured the same way.
 //
@@ -18,7 +18,7 @@ namespace triaxcal::engine {
 namespace response_windows {
 // Initial window (E0, nu0): the rows from the start of shear to the first
 // row where q reaches this fraction of q_peak; E0 and d eps_v / d eps_a are
-// least-squares slopes over it. On the recordings of ../shared/data the
+// least-squares slopes over it. On the recordings of designs/data the
 // first fifth of the rise is nearly straight (seating makes it slightly
 // concave up) and holds 14-16 rows, enough to average out the 1.2e-5 steps
 // of the volume gauge (a quadratic fit for the tangent at zero was tried:
@@ -85,7 +85,7 @@ Responses compute_responses(const TestCurve& curve);
 std::vector<std::pair<std::string, double>> named_values(const Responses& responses);
 
 // Mobilised friction angle [deg]: sin phi = (s1 - s3)/(s1 + s3) with
-// s1 = q + s3, i.e. sin phi = q / (q + 2 s3) (DESIGN.md section 5).
+// s1 = q + s3, i.e. sin phi = q / (q + 2 s3) (docs/design.md section 5).
 double mobilised_friction_deg(double q_kPa, double sigma3_kPa);
 
 // Dilation angle [deg] from d = -d eps_v / d eps_a (contraction positive):

@@ -1,4 +1,4 @@
-// The real laboratory recordings of ../shared/data/dobrany_sand_cid: the
+// The real laboratory recordings of designs/data/dobrany_sand_cid: the
 // responses must give the peak friction angles the data imply (README
 // there: 48.1 deg at 50 kPa, 39.6 deg at 200 kPa) despite their quirks
 // (repeated and backward axial strain rows, 1.2e-5 volume-gauge steps).
@@ -14,7 +14,7 @@ using namespace triaxcal::engine;
 namespace {
 
 std::string dobrany(const std::string& file) {
-  return std::string(TRIAXCAL_SOURCE_DIR) + "/../shared/data/dobrany_sand_cid/" + file;
+  return std::string(TRIAXCAL_SOURCE_DIR) + "/designs/data/dobrany_sand_cid/" + file;
 }
 
 }  // namespace

@@ -93,7 +93,7 @@ TEST_CASE("linear dilation gives its dilation angle; nu0 from the initial contra
     CHECK(r.volumetric_strain_at_end == Approx(ev(0.15)));
   }
   SECTION("volume gauge steps of 1.2e-5 and repeated axial strain rows") {
-    // As in ../shared/data: eps_v quantised, and the last axial strain
+    // As in designs/data/dobrany_sand_cid: eps_v quantised, and the last axial strain
     // repeated over 8 rows while q and eps_v still move.
     const double step = 1.2e-5;
     auto c_q = sampled(100.0, 151, 0.15, q, [&](double e) { return step * std::round(ev(e) / step); });
@@ -133,7 +133,7 @@ TEST_CASE("phi_cs is the mobilised friction angle over the last fifth of the tes
   CHECK(r.E50_MPa == Approx(200.0 / 0.025 / 1000.0).epsilon(1e-9));
 }
 
-TEST_CASE("formulas of DESIGN.md section 5", "[measure]") {
+TEST_CASE("formulas of docs/design.md section 5", "[measure]") {
   CHECK(mobilised_friction_deg(200.0, 100.0) == Approx(30.0));  // s1 = 3 s3: sin phi = 1/2
   CHECK(mobilised_friction_deg(0.0, 100.0) == 0.0);
   CHECK(dilation_angle_deg(0.0) == 0.0);
