@@ -125,6 +125,7 @@ void Simulation::compute_wall_forces() {
   wall_force_.resize(ne);
   wall_normal_force_.resize(ne);
   wall_stiffness_.resize(ne);
+  wall_damping_.resize(ne);
   const double dt = settings_.time_step;
 
 #pragma omp parallel for num_threads(settings_.threads) schedule(static)
@@ -139,6 +140,7 @@ void Simulation::compute_wall_forces() {
       wall_force_[e] = {};
       wall_normal_force_[e] = 0.0;
       wall_stiffness_[e] = 0.0;
+      wall_damping_[e] = 0.0;
       continue;
     }
     ContactInput in;
@@ -155,6 +157,7 @@ void Simulation::compute_wall_forces() {
     wall_force_[e] = {r.force, r.torque_i, {}};
     wall_normal_force_[e] = r.normal_force;
     wall_stiffness_[e] = r.normal_stiffness;
+    wall_damping_[e] = r.normal_damping;
   }
 }
 
@@ -190,6 +193,7 @@ void Simulation::gather_forces() {
     w.force = {};
     w.normal_force = 0.0;
     w.stiffness = 0.0;
+    w.damping = 0.0;
     w.contacts = 0;
   }
   const auto& entries = wall_contacts_.entries();
@@ -203,6 +207,7 @@ void Simulation::gather_forces() {
     w.force -= wf.force;
     w.normal_force += wall_normal_force_[e];
     w.stiffness += wall_stiffness_[e];
+    w.damping += wall_damping_[e];
     ++w.contacts;
   }
 
@@ -216,9 +221,11 @@ void Simulation::second_half_kick() {
 void Simulation::servo_control() {
   for (WallServo& s : servos_) {
     Wall& w = walls_.at(s.wall);
-    const double away = servo_speed(w.normal_force, s.target_stress * s.area, w.stiffness,
-                                    settings_.time_step, settings_.servo, s.integral);
-    if (const auto* plane = std::get_if<PlaneGeometry>(&w.geometry))
+    const auto* plane = std::get_if<PlaneGeometry>(&w.geometry);
+    const double away_now = plane ? -dot(w.velocity, plane->normal) : w.radial_velocity;
+    const WallLoad load{w.normal_force, w.stiffness, w.damping, away_now};
+    const double away = servo_speed(load, s.target_stress * s.area, settings_.time_step, settings_.servo, s.integral);
+    if (plane)
       w.velocity = -away * plane->normal;
     else
       w.radial_velocity = away;
@@ -250,6 +257,24 @@ std::array<double, 9> Simulation::contact_force_moment(PointPredicate inside, co
     if (!inside(contact, context)) continue;
     const double f[3] = {pair_force_.fx[k], pair_force_.fy[k], pair_force_.fz[k]};
     const double b[3] = {l.x, l.y, l.z};
+    for (int a = 0; a < 3; ++a)
+      for (int c = 0; c < 3; ++c) sum[static_cast<std::size_t>(3 * a + c)] += f[a] * b[c];
+  }
+  // Particle-wall contacts: each particle contributes f (x) (x_particle -
+  // x_contact), of which a particle pair's f (x) l is the sum over its two
+  // particles. Without them the lateral stress of a part bounded by the
+  // membrane rings would miss the forces those rings carry (about 14 % of
+  // sigma3 at 1 200 spheres).
+  const auto& entries = wall_contacts_.entries();
+  for (std::size_t e = 0; e < entries.size() && e < wall_force_.size(); ++e) {
+    if (wall_normal_force_[e] == 0.0) continue;
+    const std::size_t i = entries[e].particle;
+    const SurfacePoint sp = surface_point(walls_[entries[e].wall].geometry, p.position(i));
+    const Vec3 to_centre = sp.distance * sp.normal;
+    if (!inside(p.position(i) - to_centre, context)) continue;
+    const Vec3& force = wall_force_[e].force;
+    const double f[3] = {force.x, force.y, force.z};
+    const double b[3] = {to_centre.x, to_centre.y, to_centre.z};
     for (int a = 0; a < 3; ++a)
       for (int c = 0; c < 3; ++c) sum[static_cast<std::size_t>(3 * a + c)] += f[a] * b[c];
   }

@@ -1,6 +1,6 @@
 #pragma once
 // One DEM simulation: particles, walls and the time step as a list of
-// named stages (STYLE.md item 2). The engine's only state lives here; a
+// named stages (docs/design.md section 10, item 2). The engine's only state lives here; a
 // run is a pure function of what the constructor is given.
 //
 // Determinism: every contact writes its result to its own slot, and each
@@ -82,10 +82,12 @@ class Simulation {
   // growth in their rebuild rule.
   void scale_radii(double ratio);
 
-  // Sum over particle-particle contacts whose contact point satisfies
-  // `inside` of f (x) l, with f the force on the first particle and l the
-  // vector from the second particle's centre to the first's [N m]; divided
-  // by a volume it is the Love-Weber average stress (tension positive).
+  // Sum over the contacts whose contact point satisfies `inside` of f (x) l:
+  // particle pairs with f the force on the first particle and l the vector
+  // from the second particle's centre to the first's, and particle-wall
+  // contacts with f the force on the particle and l the vector from the
+  // contact point to its centre [N m]. Divided by a volume it is the
+  // Love-Weber average stress (compression positive).
   using PointPredicate = bool (*)(const Vec3&, const void*);
   [[nodiscard]] std::array<double, 9> contact_force_moment(PointPredicate inside, const void* context) const;
 
@@ -127,8 +129,8 @@ class Simulation {
   NeighborList neighbors_;
   WallContactList wall_contacts_;
   PairForceStore pair_force_;
-  std::vector<PairForce> wall_force_;  // torque_j unused; normal force and kn below
-  std::vector<double> wall_normal_force_, wall_stiffness_;
+  std::vector<PairForce> wall_force_;  // torque_j unused; normal force, kn and gn below
+  std::vector<double> wall_normal_force_, wall_stiffness_, wall_damping_;
 
   double growth_since_build_ = 0.0;  // radius growth since the last rebuild [m]
   double time_ = 0.0;

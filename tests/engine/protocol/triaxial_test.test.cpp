@@ -43,15 +43,22 @@ const TriaxialResult& dense_rough_result() {
 
 }  // namespace
 
-TEST_CASE("consolidation holds sigma3 within 1 % on every ring and platen", "[protocol][triaxial]") {
+TEST_CASE("consolidation brings the specimen itself to sigma3, as its contact forces measure", "[protocol][triaxial]") {
+  // consolidate() ends on the walls' own window means, so those cannot check
+  // it. The Love-Weber stress of the middle part (sum of contact force x
+  // branch vector over the volume) is a second, independent measure: at the
+  // start of shear it must be isotropic at sigma3.
   const TriaxialResult& r = dense_rough_result();
   REQUIRE(r.consolidated_wall_stress.size() == 2 + 8);
-  for (std::size_t w = 0; w < r.consolidated_wall_stress.size(); ++w) {
-    INFO(r.wall_names[w] << " holds " << r.consolidated_wall_stress[w] << " Pa");
-    CHECK(std::abs(r.consolidated_wall_stress[w] - 1.0e5) <= 0.01 * 1.0e5);
-  }
-  // The first sampled row of shear is at sigma3 too.
-  CHECK(r.rows.front().sigma3_kPa == Approx(100.0).epsilon(0.01));
+  const ShearRow& start = r.rows.front();
+  INFO("middle part: p = " << start.middle_mean_stress_kPa << " kPa, q = " << start.middle_deviator_kPa
+                            << " kPa; walls: sigma3 " << start.sigma3_kPa << " kPa, q " << start.deviator_kPa << " kPa");
+  REQUIRE(start.axial_strain == 0.0);
+  // 5 % of sigma3: a sub-volume average whose boundary cuts branch vectors
+  // (measured: p 98.1 kPa, q -1.1 kPa; without the ring contacts in the sum
+  // the lateral stress read 14 % low and q +9.9 kPa).
+  CHECK(start.middle_mean_stress_kPa == Approx(100.0).epsilon(0.05));
+  CHECK(std::abs(start.middle_deviator_kPa) <= 5.0);
 }
 
 TEST_CASE("a dense specimen peaks, then dilates; rolling resistance raises the peak", "[protocol][triaxial]") {
