@@ -1,19 +1,46 @@
 // The epsd2 rolling stiffness, both ways material.rolling_stiffness offers
-// (DESIGN.md section 3 and bench/peers): two spheres of R = 1 mm overlapping
+// (docs/design.md section 3 and bench/peers): two spheres of R = 1 mm overlapping
 // by 10 um roll on each other without slip (omega_i = -omega_j), so there is
 // no tangential force and the torque is the rolling moment alone, growing by
-// kr * 2 w dt a step. bench/peers/epsd2_probe.liggghts runs the same
-// contact in the installed LIGGGHTS 3.8: after 100 steps of 1 us at
-// w = 1 rad/s it prints a torque of -3.23248814257e-07 N m on sphere i, i.e.
-// kr = kt R*² (1.616e-3 N m/rad), not 2.25 kn mu_r² R*² (2.83e-5 N m/rad).
+// kr * 2 w dt a step. bench/peers/epsd2_probe.sh runs the same contact
+// (bench/peers/epsd2_probe.liggghts) in the installed LIGGGHTS 3.8 and
+// bench/peers/results/epsd2_probe.txt keeps what it printed: after 100 steps
+// of 1 us at w = 1 rad/s a torque of -3.23248814257e-07 N m on sphere i,
+// i.e. kr = kt R*² (1.616e-3 N m/rad), not 2.25 kn mu_r² R*² (2.83e-5 N m/rad),
+// and a normal force of 0.0502831488844 N. The test reads that file.
 #include <catch2/catch.hpp>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
 
 #include "engine/contact/contact_law.hpp"
 #include "engine/contact/materials.hpp"
+#include "engine/protocol/triaxial_spec.hpp"
 
 using namespace triaxcal::engine;
 
 namespace {
+
+// The last thermo row of the LIGGGHTS probe's stored output: "step N
+// torque_z T force_x F" -> {"torque_z": T, "force_x": F}.
+std::map<std::string, double> liggghts_probe_last_row() {
+  std::ifstream in(std::string(TRIAXCAL_SOURCE_DIR) + "/bench/peers/results/epsd2_probe.txt");
+  REQUIRE(in);
+  std::map<std::string, double> row;
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream words(line);
+    std::string first;
+    if (!(words >> first) || first != "step") continue;
+    row.clear();
+    std::string name;
+    double value = 0.0;
+    words >> value;
+    row["step"] = value;
+    while (words >> name >> value) row[name] = value;
+  }
+  return row;
+}
 
 double torque_after(RollingStiffness stiffness, int steps) {
   ParticleMaterial m;  // E 1e8, nu 0.25, e 0.5, mu 0.5
@@ -47,14 +74,18 @@ TEST_CASE("epsd2 rolling stiffness: ai2011 and the LIGGGHTS 3.8 variant", "[cont
   SECTION("liggghts: kr = kt R*^2, as the installed LIGGGHTS measures") {
     const double t = torque_after(RollingStiffness::liggghts, 100);
     CHECK(t == Approx(-kt * 0.25e-6 * rotation).epsilon(1e-9));
-    CHECK(t == Approx(-3.23248814257e-07).epsilon(1e-6));
+    const auto liggghts = liggghts_probe_last_row();
+    REQUIRE(liggghts.at("step") == 100.0);
+    CHECK(t == Approx(liggghts.at("torque_z")).epsilon(1e-6));
+    // The same Hertz normal force kn dn in both engines: the probe's contact is ours.
+    CHECK(kn * 1.0e-5 == Approx(-liggghts.at("force_x")).epsilon(1e-6));
   }
   SECTION("both are capped at mu_r R* |Fn|") {
     const double cap = 0.1 * 0.5e-3 * kn * 1.0e-5;
     CHECK(torque_after(RollingStiffness::liggghts, 2000) == Approx(-cap).epsilon(1e-9));
   }
-  SECTION("the default is DESIGN.md's") {
-    CHECK(ParticleMaterial::from_table_defaults().rolling_stiffness == RollingStiffness::ai2011);
+  SECTION("the default is that of docs/design.md section 3") {
+    CHECK(TriaxialSpec::from_table_defaults().material.rolling_stiffness == RollingStiffness::ai2011);
     CHECK(rolling_stiffness_from_name(rolling_stiffness_name(RollingStiffness::liggghts)) ==
           RollingStiffness::liggghts);
     CHECK_THROWS(rolling_stiffness_from_name("linear"));

@@ -5,6 +5,7 @@
 // measures that scatter at the truth and judges the answer by it.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fmt/core.h>
@@ -128,19 +129,47 @@ TEST_CASE("identity: engine-made recordings at known parameters are calibrated b
   CHECK(r.best_misfit <= truth_misfit + r.replicate_scatter);
 
   // Each parameter: the truth lies in the valley the replicate scatter
-  // allows; an identified parameter comes back within that valley's width;
-  // one the data cannot pin down is said to be so, not given as a precise value.
+  // allows; an identified parameter comes back within that valley's width.
   const std::vector<double> truth{mu_true, e_true};
   for (std::size_t i = 0; i < 2; ++i) {
     INFO(spec.free[i].key);
     CHECK(truth[i] >= r.valley.lower[i]);
     CHECK(truth[i] <= r.valley.upper[i]);
+    if (r.valley.identified[i]) CHECK(std::abs(r.best[i] - truth[i]) <= r.valley.upper[i] - r.valley.lower[i]);
+  }
+  // The valley is the surrogate's claim; DEM runs check it independently.
+  // An identified parameter: at the bound farthest from its valley (the
+  // others at the answer) the DEM misfits clearly worse than the valley's
+  // threshold. A poorly determined one: the valley's points at either end of
+  // its range fit, in the DEM, within the threshold up to the replicate scatter.
+  const auto dem_misfit = [&](const std::vector<double>& point, const std::string& label) {
+    const auto e = evaluator.evaluate({point}, {0, 1}, design.seeds, label).front();
+    std::vector<calibration::TestMisfit> m;
+    for (const auto& run : e.runs) {
+      REQUIRE(run.ok);
+      m.push_back(run.misfit);
+    }
+    return calibration::overall_misfit(m);
+  };
+  for (std::size_t i = 0; i < 2; ++i) {
+    INFO(spec.free[i].key << (r.valley.identified[i] ? " identified" : " poorly determined") << ", valley ["
+                          << r.valley.lower[i] << ", " << r.valley.upper[i] << "], threshold " << r.valley.threshold);
     if (r.valley.identified[i]) {
-      CHECK(std::abs(r.best[i] - truth[i]) <= r.valley.upper[i] - r.valley.lower[i]);
+      std::vector<double> far = r.best;
+      const double to_lower = r.valley.lower[i] - spec.free[i].lower, to_upper = spec.free[i].upper - r.valley.upper[i];
+      far[i] = to_lower > to_upper ? spec.free[i].lower : spec.free[i].upper;
+      const double m = dem_misfit(far, "outside the valley");
+      INFO("DEM misfit at " << far[i] << ": " << m);
+      CHECK(m > r.valley.threshold);
     } else {
-      bool said = false;
-      for (const auto& c : r.valley.combinations) said = said || c.find(spec.free[i].key) != std::string::npos;
-      CHECK(said);
+      REQUIRE_FALSE(r.valley.points.empty());
+      const auto by_i = [i](const auto& a, const auto& b) { return a[i] < b[i]; };
+      for (const auto& end : {*std::min_element(r.valley.points.begin(), r.valley.points.end(), by_i),
+                              *std::max_element(r.valley.points.begin(), r.valley.points.end(), by_i)}) {
+        const double m = dem_misfit(end, "valley end");
+        INFO("DEM misfit at the valley's end " << end[i] << ": " << m);
+        CHECK(m <= r.valley.threshold + r.replicate_scatter);
+      }
     }
   }
   // A second calibration on the same database starts from the stored runs:
