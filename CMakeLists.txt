@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(triaxcal VERSION 0.1.0 LANGUAGES CXX)
 
-# Engine version: part of every run's identity (DESIGN.md section 7), so a
+# Engine version: part of every run's identity (docs/design.md section 7), so a
 # change that can alter a result must bump it.
 set(TRIAXCAL_ENGINE_VERSION "0.1.0")
 

@@ -16,7 +16,7 @@
 namespace triaxcal::results_db::detail {
 namespace {
 
-// The columns of a recording (DESIGN.md section 6), in the order of the
+// The columns of a recording (docs/design.md section 6), in the order of the
 // curves table.
 constexpr std::array<const char*, 4> kRealColumns = {"axial_strain", "deviator_stress_kPa", "volumetric_strain",
                                                      "radial_strain"};

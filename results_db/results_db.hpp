@@ -1,5 +1,5 @@
 #pragma once
-// The results database (DESIGN.md section 7; issue 4): every study, every
+// The results database (docs/design.md section 7; issue 4): every study, every
 // run with its inputs, status and timings, every run's sampled curve and
 // scalar responses. This module owns all SQL of the project; nothing else
 // writes a query.

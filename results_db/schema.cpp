@@ -8,7 +8,7 @@
 //   says which studies use which runs, and the view runs_by_study joins
 //   them for `SELECT ... WHERE study = '...'`.
 // - curves hold one row per sample. The four columns of a recording
-//   (DESIGN.md section 6) are real columns, so the usual question is plain
+//   (docs/design.md section 6) are real columns, so the usual question is plain
 //   SQL: `SELECT axial_strain, deviator_stress_kPa FROM curves WHERE key = ?
 //   ORDER BY sample`. Every other column (time, porosity, middle-layer
 //   strains...) is a key of the JSON object `extra`, reached with

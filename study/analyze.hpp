@@ -1,5 +1,5 @@
 #pragma once
-// `triaxcal analyze` (issue 5; DESIGN.md sections 1 and 7): the analyses of
+// `triaxcal analyze` (issue 5; docs/design.md sections 1 and 7): the analyses of
 // a stored study, per response and confining pressure, from the database
 // alone. For each (response, pressure): the samples of the done runs (x: the
 // design factors' values in design order, y: the response, NaN skipped), a

@@ -1,5 +1,5 @@
 #pragma once
-// Design files (issue 4; DESIGN.md section 7): a base spec, factors with
+// Design files (issue 4; docs/design.md section 7): a base spec, factors with
 // levels, a design kind, seeds and confining pressures, expanded into the
 // runs of a study. The format (extend it, don't change it):
 //

@@ -159,7 +159,7 @@ def thermo_rows(log):
 
 
 def thermo2csv(log, csv, sigma3_kpa):
-    """Recording-format CSV (DESIGN.md section 6) from the thermo columns of
+    """Recording-format CSV (docs/design.md section 6) from the thermo columns of
     bench/peers/shear.liggghts: step, sx, sz, sy (wall stresses, Pa,
     compression positive), ytop, xwall, zwall (wall positions, m)."""
     rows = thermo_rows(log)

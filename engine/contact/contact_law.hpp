@@ -1,5 +1,5 @@
 #pragma once
-// One contact, evaluated in a fixed, readable order (STYLE.md item 1, after
+// One contact, evaluated in a fixed, readable order (docs/design.md section 10, item 1, after
 // LAMMPS' granular_model.cpp): normal force, normal damping, the Coulomb
 // limit, tangential spring and damping, rolling moment. Particle-particle
 // and particle-wall contacts use the same law; a wall is a body with
@@ -21,7 +21,7 @@ namespace triaxcal::engine {
 enum class RollingModel { none, epsd2, cdt };
 
 // How the epsd2 rolling stiffness kr is computed (material.rolling_stiffness):
-// ai2011 is DESIGN.md section 3, kr = 2.25 kn mu_r² R*² (Ai et al. 2011);
+// ai2011 is docs/design.md section 3, kr = 2.25 kn mu_r² R*² (Ai et al. 2011);
 // liggghts is kr = kt R*², what LIGGGHTS 3.8 actually computes, for
 // like-for-like comparisons with it (bench/peers).
 enum class RollingStiffness { ai2011, liggghts };
@@ -72,6 +72,7 @@ struct ContactResult {
   Vec3 torque_j;          // [N m]
   double normal_force;    // net: min(kn dn, F_c) - gn vn - F_a [N]
   double normal_stiffness;  // kn [N/m], for servo gains (the cap leaves it as is)
+  double normal_damping;    // gn [N s/m], for servo gains
 };
 
 // Adhesion (inter-particle cohesion c): while two particles overlap, an
@@ -158,7 +159,7 @@ inline double normal_energy(const ContactCoefficients& c, double r_eff, double o
   const double ft_mag = norm(ft);
   if (ft_mag > coulomb) {
     // Sliding: the force sits on the Coulomb limit and the spring is
-    // rescaled so that kt |ut| = mu |Fn_rep| (DESIGN.md section 3).
+    // rescaled so that kt |ut| = mu |Fn_rep| (docs/design.md section 3).
     ft *= (ft_mag > 0.0 ? coulomb / ft_mag : 0.0);
     const double s_mag = norm(history.shear);
     if (s_mag > 0.0) history.shear *= coulomb / (kt * s_mag);
@@ -188,6 +189,7 @@ inline double normal_energy(const ContactCoefficients& c, double r_eff, double o
   out.torque_j = -in.branch_j * n_cross_ft - roll;
   out.normal_force = fn;
   out.normal_stiffness = kn;
+  out.normal_damping = gn;
   return out;
 }
 

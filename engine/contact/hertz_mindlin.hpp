@@ -1,5 +1,5 @@
 #pragma once
-// Hertz–Mindlin contact formulas as small pure functions (DESIGN.md
+// Hertz–Mindlin contact formulas as small pure functions (docs/design.md
 // section 3; the model LIGGGHTS calls `hertz` with `tangential history`).
 // Each takes numbers and returns numbers so a unit test can call it
 // directly; contact_law.hpp composes them in a fixed order.

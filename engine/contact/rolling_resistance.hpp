@@ -1,5 +1,5 @@
 #pragma once
-// Rolling-resistance formulas (DESIGN.md section 3) as pure functions.
+// Rolling-resistance formulas (docs/design.md section 3) as pure functions.
 #include "engine/core/vec3.hpp"
 
 namespace triaxcal::engine::rolling {
@@ -13,7 +13,7 @@ constexpr double epsd2_stiffness(double kn, double mu_r, double r_eff) {
 // The epsd2 rolling stiffness LIGGGHTS 3.8 computes, kr = kt R*² with kt the
 // Mindlin tangential stiffness (rolling_model_epsd2.h: `kr = kt*reff*reff`;
 // its epsd2 page defines k_r from k_t too: the 2.25 kn mu_r² R*² of Ai et
-// al. is its `epsd` model, which DESIGN.md's epsd2 takes without the
+// al. is its `epsd` model, which the epsd2 of docs/design.md section 3 takes without the
 // dashpot). Independent of mu_r; 57 times epsd2_stiffness at nu = 0.25 and
 // mu_r = 0.1 (bench/peers/epsd2_probe.liggghts measures it).
 constexpr double liggghts_epsd2_stiffness(double kt, double r_eff) { return kt * r_eff * r_eff; }

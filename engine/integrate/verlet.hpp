@@ -1,5 +1,5 @@
 #pragma once
-// Velocity Verlet for translation and rotation (DESIGN.md section 3):
+// Velocity Verlet for translation and rotation (docs/design.md section 3):
 //   v(t + dt/2) = v(t) + F(t)/m dt/2,   x(t + dt) = x(t) + v(t + dt/2) dt,
 //   v(t + dt)   = v(t + dt/2) + F(t + dt)/m dt/2, and the same for w with T/I.
 // Spheres need no orientation for their contacts, so none is integrated.

@@ -169,7 +169,7 @@ MiddleLayerStrains MiddleLayers::measure(const Particles& p) const {
   out.layers.resize(L);
   for (int k = 0; k < L; ++k) {
     const auto& layer = layers_[k];
-    // Extension positive here, as in DESIGN.md section 5.
+    // Extension positive here, as in docs/design.md section 5.
     const double ea = (z[k + 1] - z[k]) / (plane_z0_[k + 1] - plane_z0_[k]) - 1.0;
     double er = 0.0, ev = 0.0;
     if (frame_.shape == SpecimenShape::cylinder) {

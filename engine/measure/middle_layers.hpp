@@ -1,6 +1,6 @@
 #pragma once
 // The middle-layer measurement, the DEM analogue of tracking a grid printed
-// on the membrane with a camera (DESIGN.md section 5): at the start of
+// on the membrane with a camera (docs/design.md section 5): at the start of
 // shear, particles are tagged for L layers spanning the central part of the
 // specimen; later their positions give each layer's axial and radial strain
 // (Lagrangian, like grid nodes), and the reported strains are those of the

@@ -16,7 +16,7 @@
 namespace triaxcal::engine {
 namespace {
 
-// The columns DESIGN.md section 6 defines, in the order they are written.
+// The columns docs/design.md section 6 defines, in the order they are written.
 constexpr std::string_view kAxial = "axial_strain";
 constexpr std::string_view kDeviator = "deviator_stress_kPa";
 constexpr std::string_view kVolumetric = "volumetric_strain";

@@ -1,6 +1,6 @@
 #pragma once
 // Recordings: one drained triaxial test per CSV file, in the format of
-// DESIGN.md section 6. Laboratory data is read with read_recording; a
+// docs/design.md section 6. Laboratory data is read with read_recording; a
 // simulation writes its curve with write_recording, so both meet as a
 // TestCurve and go through the same compute_responses.
 //

@@ -1,6 +1,6 @@
 #pragma once
 // A drained triaxial test as curves against axial strain: the common form
-// of a simulation's output and a laboratory recording (DESIGN.md sections
+// of a simulation's output and a laboratory recording (docs/design.md sections
 // 5 and 6). Sign convention: compression and contraction positive;
 // strains are fractions; stresses in kPa as in the recording format.
 #include <string>

@@ -86,7 +86,7 @@ constexpr std::array kTable = {
   ParameterInfo{"test.final_axial_strain", K::real, "", 0.15, 1.0e-4, 0.5,
     "axial strain at which the shear phase ends"},
   ParameterInfo{"test.measurement", K::choice, "", 0.0, 0.0, 1.0,
-    "strains reported: middle_layers (image-analogue, DESIGN.md section 5) or global",
+    "strains reported: middle_layers (image-analogue, docs/design.md section 5) or global",
     kMeasurements},
   ParameterInfo{"test.middle_layers", K::integer, "", 11.0, 3.0, 101.0,
     "number L of Lagrangian layers (odd); the middle three give the middle-part strains"},

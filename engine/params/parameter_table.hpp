@@ -1,6 +1,7 @@
 #pragma once
 // The one declaration of every parameter a triaxial test takes: key, unit,
-// default, valid range and meaning (STYLE.md "declare each parameter once").
+// default, valid range and meaning (docs/design.md section 10, item 3,
+// "declare each parameter once").
 // The spec parser, the design parser, validation, the docs and the study
 // layer all read this table; nothing else may restate a default or a range.
 #include <optional>

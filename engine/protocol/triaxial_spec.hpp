@@ -1,6 +1,6 @@
 #pragma once
 // A fully specified drained triaxial test, in SI units: the engine's input
-// (DESIGN.md section 2). Spec files (TOML, units in the key names) are
+// (docs/design.md section 2). Spec files (TOML, units in the key names) are
 // read into this by study/spec_file; every default and range comes from
 // the parameter table (engine/params/parameter_table.cpp).
 #include <cstdint>

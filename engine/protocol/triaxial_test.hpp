@@ -1,6 +1,6 @@
 #pragma once
 // One consolidated drained triaxial compression test, as a laboratory runs
-// it (DESIGN.md section 4): generate the specimen, grow it to full size in
+// it (docs/design.md section 4): generate the specimen, grow it to full size in
 // the cell (radius expansion at the preparation friction), consolidate it
 // isotropically to sigma3 with servo-controlled walls, restore the real
 // friction, then shear it at a constant axial strain rate with sigma3 held
@@ -130,7 +130,7 @@ class RunCancelled : public std::runtime_error {
   RunCancelled() : std::runtime_error("run cancelled") {}
 };
 
-// Quasi-static limit of the inertial number (DESIGN.md section 4).
+// Quasi-static limit of the inertial number (docs/design.md section 4).
 inline constexpr double kQuasiStaticInertialNumber = 1e-3;
 
 // Throws InputError for an unusable spec, SimulationError when the run

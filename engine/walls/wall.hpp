@@ -1,5 +1,5 @@
 #pragma once
-// Walls behind one geometric interface (STYLE.md item 5, after
+// Walls behind one geometric interface (docs/design.md section 10, item 5, after
 // MercuryDPM's BaseWall::getDistanceAndNormal): each wall answers, for a
 // particle centre, the distance to its surface and the unit normal from
 // the wall towards the particle. Walls reuse the particle contact law.
@@ -45,6 +45,7 @@ struct Wall {
   Vec3 force;                   // force of the particles on the wall [N]
   double normal_force = 0.0;    // sum of contact normal forces, compressive > 0 [N]
   double stiffness = 0.0;       // sum of contact normal stiffnesses kn [N/m]
+  double damping = 0.0;         // sum of contact normal damping coefficients gn [N s/m]
   int contacts = 0;
 
   double travel_since_build = 0.0;  // for the neighbour-list rebuild rule [m]

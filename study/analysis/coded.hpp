@@ -1,5 +1,5 @@
 #pragma once
-// Coded variables (DESIGN.md section 7): each factor's [min, max] in natural
+// Coded variables (docs/design.md section 7): each factor's [min, max] in natural
 // units maps linearly onto [-1, 1],
 //   c = (x - m) / h,   m = (max + min) / 2,   h = (max - min) / 2,
 // so that surface coefficients of different factors share one scale and the

@@ -1,5 +1,5 @@
 #pragma once
-// Coupled effects (DESIGN.md sections 1 and 7): factors i and j are coupled
+// Coupled effects (docs/design.md sections 1 and 7): factors i and j are coupled
 // on a response when the effect of one depends on the level of the other.
 // On a surface in coded variables that is the interaction term b_ij c_i c_j:
 // dy/dc_i = b_i + b_ij c_j + ..., so b_ij is how much the slope in c_i

@@ -1,5 +1,5 @@
 #pragma once
-// The graphic method of coupled effects (DESIGN.md section 1, step 3): on a
+// The graphic method of coupled effects (docs/design.md section 1, step 3): on a
 // pairwise grid, the response against factor A, one curve per level of
 // factor B (means over seeds). Parallel curves: the pair is not coupled.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// One-at-a-time sensitivity (DESIGN.md section 1, step 3): the normalised
+// One-at-a-time sensitivity (docs/design.md section 1, step 3): the normalised
 // sensitivity (elasticity) of a response y to a factor x at the base point,
 //   S = d ln y / d ln x = (x0 / y0) dy/dx,
 // the % change of y per % change of x, from the oat points next to the base.

@@ -3,7 +3,7 @@
 // that make the DEM reproduce recorded drained triaxial tests, verify the
 // answer with real DEM runs, and say how unique it is.
 //
-// The design file (extends the study design format; DESIGN.md section 7):
+// The design file (extends the study design format; docs/design.md section 7):
 //
 //   [study]
 //   name = "dobrany-calibration"

@@ -4,7 +4,7 @@
 
 using namespace triaxcal::engine;
 
-TEST_CASE("effective values combine as in DESIGN.md section 3", "[contact]") {
+TEST_CASE("effective values combine as in docs/design.md section 3", "[contact]") {
   CHECK(hertz::effective_radius(1.0, 1.0) == Approx(0.5));
   CHECK(hertz::effective_radius(2.0, 1.0e300) == Approx(2.0));
   // Equal materials: E* = E / (2 (1 - nu²)), G* = E / (4 (2 - nu)(1 + nu)).

@@ -1,5 +1,5 @@
 // Head-on impacts, two spheres and sphere on wall, through the whole
-// engine (Simulation::step), checked against Hertz theory (DESIGN.md
+// engine (Simulation::step), checked against Hertz theory (docs/design.md
 // section 3; Johnson, Contact Mechanics, section 11.4).
 //
 // Why the damped cases are checked against a reference integration and
@@ -11,7 +11,7 @@
 // elastic case (e = 1) is held to the Hertz formula at 1 %; the damped
 // cases are held at 1 % to a fourth-order Runge-Kutta integration of the
 // same ODE, m* x'' = -(4/3 E* sqrt(R* x)) x - gn(x) x', with a step of
-// 1/20000 of the contact duration, written here from DESIGN.md so that it
+// 1/20000 of the contact duration, written here from docs/design.md section 3 so that it
 // shares no code with the engine's contact law.
 #include <cmath>
 #include <numbers>

@@ -1,5 +1,5 @@
 // Rolling resistance through the whole engine: a solid sphere rolling on a
-// plane under gravity (DESIGN.md section 3).
+// plane under gravity (docs/design.md section 3).
 //
 // With a constant rolling moment M = mu_r R |Fn| = mu_r R m g opposing the
 // rotation and friction keeping the sphere rolling (v = w R), the

@@ -79,7 +79,7 @@ TEST_CASE("a recording survives a write/read round trip exactly", "[measure]") {
   CHECK(files == 1);
 }
 
-TEST_CASE("the recording format of DESIGN.md section 6 reads as documented", "[measure]") {
+TEST_CASE("the recording format of docs/design.md section 6 reads as documented", "[measure]") {
   const std::string text =
       "\xEF\xBB\xBF# recording: drained triaxial compression\r\n"
       "# material: Dobrany sand\n"

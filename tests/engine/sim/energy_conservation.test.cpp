@@ -1,9 +1,9 @@
-// Energy conservation (MercuryDPM-style invariant test, STYLE.md item 7):
+// Energy conservation (MercuryDPM-style invariant test, docs/design.md section 10, item 7):
 // elastic (e = 1), frictionless spheres bouncing in a closed box of six
 // plane walls, no gravity. Kinetic plus Hertz elastic energy must stay
 // within 0.1 % of its start over many collisions; velocity Verlet is
 // symplectic, so what drift there is comes from the time step. At
-// dt = 0.1 of the Rayleigh step (DESIGN.md's range is 0.1-0.3) the worst
+// dt = 0.1 of the Rayleigh step (docs/design.md section 3: usually 0.1-0.3) the worst
 // deviation over about 900 collisions measures 3e-4; at 0.2 it is 7e-4
 // and at 0.05 it is 6e-5.
 #include <algorithm>
