@@ -16,6 +16,7 @@
 #include "engine/measure/recording.hpp"
 #include "results_db/results_db.hpp"
 #include "study/calibration/calibration.hpp"
+#include "study/calibration/db_evaluator.hpp"
 #include "study/design.hpp"
 #include "study/diagnosis/conceal.hpp"
 #include "study/diagnosis/diagnose.hpp"
@@ -52,7 +53,15 @@ final_axial_strain = 0.08
 measurement = "global"
 )";
 
-diagnosis::DiagnosisResult diagnose_concealed(const std::string& effect, const fs::path& dir) {
+struct ConcealedDiagnosis {
+  diagnosis::DiagnosisResult result;
+  // The base model at the concealed recordings' own parameters (the truth
+  // of the free ones, no effect), scored by the same misfit at the
+  // calibration's seed: what a model lacking nothing achieves.
+  double truth_base_misfit = 0.0;
+};
+
+ConcealedDiagnosis diagnose_concealed(const std::string& effect, const fs::path& dir) {
   fs::create_directories(dir / "rec");
   const std::string design_text = fmt::format(R"([study]
 name = "concealed-{}"
@@ -79,7 +88,18 @@ leading = 1
   const auto spec = diagnosis::read_diagnosis_spec(design);
   auto db = results_db::ResultsDb::open((dir / "runs.db").string());
   ThreadExecutor executor(2);
-  return diagnosis::diagnose(design, cal, spec, db, executor);
+  ConcealedDiagnosis out{diagnosis::diagnose(design, cal, spec, db, executor), 0.0};
+  calibration::DbEvaluator evaluator(design, cal, db, executor, {}, design.name);
+  const std::vector<double> truth{design.base.material.sliding_friction, design.base.material.young_modulus / 1e6};
+  std::vector<int> tests(cal.targets.size());
+  for (std::size_t i = 0; i < tests.size(); ++i) tests[i] = static_cast<int>(i);
+  std::vector<calibration::TestMisfit> misfits;
+  for (const auto& run : evaluator.evaluate({truth}, tests, design.seeds, "truth").front().runs) {
+    REQUIRE(run.ok);
+    misfits.push_back(run.misfit);
+  }
+  out.truth_base_misfit = calibration::overall_misfit(misfits);
+  return out;
 }
 
 }  // namespace
@@ -89,14 +109,20 @@ TEST_CASE("diagnosis names hidden effects on concealed data and leaves the contr
   fs::remove_all(root);
   for (const std::string effect : {"none", "cohesion", "rolling_resistance"}) {
     DYNAMIC_SECTION("hidden effect: " << effect) {
-      const auto r = diagnose_concealed(effect, root / effect);
+      const auto concealed = diagnose_concealed(effect, root / effect);
+      const auto& r = concealed.result;
       INFO(r.conclusion);
       INFO(diagnosis::diagnosis_json(r).substr(0, 3000));
       CHECK(r.missing_physics == effect);
       CHECK(r.runs_used <= 160);
       REQUIRE(r.rmse_before > 0.0);
+      INFO("base model at the truth: misfit " << concealed.truth_base_misfit << "; replicate scatter "
+                                              << r.replicate_scatter);
       if (effect == "none") {
-        CHECK(r.rmse_after == r.rmse_before);
+        // Nothing is missing: the calibrated base model fits as well as the
+        // truth itself, up to the scatter between packings.
+        REQUIRE(r.replicate_scatter > 0.0);
+        CHECK(r.rmse_before <= concealed.truth_base_misfit + r.replicate_scatter);
       } else {
         CHECK(r.rmse_after <= 0.7 * r.rmse_before);  // at least 30 % lower
         REQUIRE_FALSE(r.ranking.empty());
