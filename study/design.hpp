@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <toml++/toml.h>
@@ -121,5 +122,11 @@ std::string run_key(const engine::TriaxialSpec& spec);
 // what the packing depends on (PSD, count, porosity, seed, geometry,
 // material and preparation settings) — not the shear settings.
 std::string packing_key(const engine::TriaxialSpec& spec);
+
+// The same keys as a given engine version would give them (run_key and
+// packing_key pass engine::kEngineVersion): what a database written by that
+// version holds.
+std::string run_key(const engine::TriaxialSpec& spec, std::string_view engine_version);
+std::string packing_key(const engine::TriaxialSpec& spec, std::string_view engine_version);
 
 }  // namespace triaxcal::study

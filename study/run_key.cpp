@@ -35,9 +35,8 @@ bool packing_ignores(std::string_view key) {
          key == "run.output_rows" || key == "run.threads";
 }
 
-std::string keyed_text(std::string_view prefix, const engine::TriaxialSpec& spec) {
-  return std::string(prefix) + canonical_spec_text(spec) + "\nengine_version = " + engine::kEngineVersion +
-         "\n";
+std::string keyed_text(std::string_view prefix, const engine::TriaxialSpec& spec, std::string_view engine_version) {
+  return std::string(prefix) + canonical_spec_text(spec) + "\nengine_version = " + std::string(engine_version) + "\n";
 }
 
 }  // namespace
@@ -56,13 +55,17 @@ std::string sha1_hex(std::string_view bytes) {
   return out;
 }
 
-std::string run_key(const engine::TriaxialSpec& spec) {
+std::string run_key(const engine::TriaxialSpec& spec) { return run_key(spec, engine::kEngineVersion); }
+
+std::string packing_key(const engine::TriaxialSpec& spec) { return packing_key(spec, engine::kEngineVersion); }
+
+std::string run_key(const engine::TriaxialSpec& spec, std::string_view engine_version) {
   engine::TriaxialSpec s = spec;
   s.threads = 1;  // results are identical for any thread count
-  return sha1_hex(keyed_text("", s));
+  return sha1_hex(keyed_text("", s, engine_version));
 }
 
-std::string packing_key(const engine::TriaxialSpec& spec) {
+std::string packing_key(const engine::TriaxialSpec& spec, std::string_view engine_version) {
   engine::TriaxialSpec s = spec;
   for (const auto& p : engine::parameter_table()) {
     if (!packing_ignores(p.key)) continue;
@@ -71,7 +74,7 @@ std::string packing_key(const engine::TriaxialSpec& spec) {
     else if (p.numeric())
       engine::set_parameter(s, p.key, p.default_value);
   }
-  return sha1_hex(keyed_text("# packing\n", s));
+  return sha1_hex(keyed_text("# packing\n", s, engine_version));
 }
 
 }  // namespace triaxcal::study

@@ -109,7 +109,9 @@ GeneratedSpecimen generate_specimen(const TriaxialSpec& spec) {
         const double phi = 2.0 * std::numbers::pi * u(rng);
         c = {rho * std::cos(phi), rho * std::sin(phi), room + (spec.height - 2 * room) * u(rng)};
       } else {
-        c = {room + (spec.diameter - 2 * room) * u(rng), room + (spec.diameter - 2 * room) * u(rng),
+        // The box is centred on the axis like the cylinder: x, y in [-D/2, D/2]
+        // (the cell TestRun builds and the `walls` header of its packing).
+        c = {-half + room + (spec.diameter - 2 * room) * u(rng), -half + room + (spec.diameter - 2 * room) * u(rng),
              room + (spec.height - 2 * room) * u(rng)};
       }
       if (grid.overlaps(c, r, out.particles)) continue;

@@ -68,7 +68,7 @@ std::vector<Wall> CylinderCell::make_walls(const ParticleMaterial& particles, co
     // The bands update() keeps current, from the start: the first
     // neighbour list is built with them.
     w.geometry = CylinderGeometry{0.0, 0.0, radius_, k == 0 ? -INFINITY : k * h,
-                                  k == rings_ - 1 ? INFINITY : (k + 1) * h};
+                                  k == rings_ - 1 ? INFINITY : (k + 1) * h, (k + 0.5) * h, 0.5 * h};
     w.coefficients = cl;
     walls.push_back(std::move(w));
   }
@@ -83,6 +83,12 @@ void CylinderCell::update(Simulation& sim) const {
     // The end rings reach past the platens so that no particle escapes between bands.
     cyl.z_min = k == 0 ? -INFINITY : z0 + k * h;
     cyl.z_max = k == rings_ - 1 ? INFINITY : z0 + (k + 1) * h;
+    // One continuous membrane: at each band edge both rings meet at the
+    // mean of their radii (CylinderGeometry).
+    cyl.z_centre = z0 + (k + 0.5) * h;
+    cyl.half_height = 0.5 * h;
+    cyl.offset_below = k == 0 ? 0.0 : 0.5 * (ring_radius(sim, k - 1) - cyl.radius);
+    cyl.offset_above = k == rings_ - 1 ? 0.0 : 0.5 * (ring_radius(sim, k + 1) - cyl.radius);
   }
   update_servo_areas(sim);
 }
@@ -91,12 +97,19 @@ double CylinderCell::ring_radius(const Simulation& sim, int k) {
   return std::get<CylinderGeometry>(sim.walls()[first_lateral() + static_cast<std::size_t>(k)].geometry).radius;
 }
 
+// The membrane's volume: per ring, two frustums of height h/2 from its
+// radius r to the edge radii r + d (CylinderGeometry), pi L (a² + a b + b²) / 3
+// each, that is pi (h/2) (r² + r d + d²/3): the cylinder pi r² h plus the
+// terms in d (none for a single ring).
 double CylinderCell::volume(const Simulation& sim) const {
   const double h = height(sim) / rings_;
   double v = 0.0;
   for (int k = 0; k < rings_; ++k) {
     const double r = ring_radius(sim, k);
-    v += std::numbers::pi * r * r * h;
+    const double below = k == 0 ? 0.0 : 0.5 * (ring_radius(sim, k - 1) - r);
+    const double above = k == rings_ - 1 ? 0.0 : 0.5 * (ring_radius(sim, k + 1) - r);
+    v += std::numbers::pi * r * r * h +
+         std::numbers::pi * 0.5 * h * (r * (below + above) + (below * below + above * above) / 3.0);
   }
   return v;
 }
@@ -105,6 +118,13 @@ double CylinderCell::wall_area(const Simulation& sim, std::size_t wall) const {
   const int k = static_cast<int>(wall - first_lateral());
   return 2.0 * std::numbers::pi * ring_radius(sim, k) * height(sim) / rings_;
 }
+
+double CylinderCell::crossing_distance(const Simulation& sim, std::size_t wall) const {
+  if (wall == kBottomPlaten || wall == kTopPlaten) return height(sim);
+  return ring_radius(sim, static_cast<int>(wall - first_lateral()));
+}
+
+std::vector<std::size_t> CylinderCell::friction_locking_walls() const { return servo_walls(); }
 
 std::vector<double> CylinderCell::lateral_stresses(const Simulation& sim) const {
   std::vector<double> out;
@@ -161,6 +181,16 @@ double BoxCell::volume(const Simulation& sim) const { return side_x(sim) * side_
 
 double BoxCell::wall_area(const Simulation& sim, std::size_t wall) const {
   return (wall == kXMin || wall == kXMax ? side_y(sim) : side_x(sim)) * height(sim);
+}
+
+double BoxCell::crossing_distance(const Simulation& sim, std::size_t wall) const {
+  if (wall == kXMin || wall == kXMax) return side_x(sim);
+  if (wall == kYMin || wall == kYMax) return side_y(sim);
+  return height(sim);
+}
+
+std::vector<std::size_t> BoxCell::friction_locking_walls() const {
+  return {kBottomPlaten, kTopPlaten, kXMin, kXMax, kYMin, kYMax};
 }
 
 double BoxCell::wall_stress(const Simulation& sim, std::size_t wall) const {

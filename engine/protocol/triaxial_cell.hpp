@@ -50,6 +50,17 @@ class TriaxialCell {
   [[nodiscard]] virtual std::vector<std::size_t> servo_walls() const = 0;
   // Current area of a servo-controlled wall [m²].
   [[nodiscard]] virtual double wall_area(const Simulation& sim, std::size_t wall) const = 0;
+  // Distance a wall would travel to cross the specimen [m]: the gap to the
+  // opposite wall (for a ring, its radius: the way to the axis).
+  [[nodiscard]] virtual double crossing_distance(const Simulation& sim, std::size_t wall) const = 0;
+  // Walls whose friction can hold a fixed wall off the stress of the
+  // servo-controlled wall opposite it. In equilibrium a fixed wall carries
+  // the servo's force less whatever the friction on walls not parallel to
+  // it carries along its normal, and friction holds at rest whatever
+  // imbalance the growth left (a box with platen friction 0.6 sat at
+  // x_min = 98.6 kPa against x_max = 100 kPa for all 400 000 steps of its
+  // budget). These walls are frictionless in the first consolidation.
+  [[nodiscard]] virtual std::vector<std::size_t> friction_locking_walls() const = 0;
   // Axis of the cell in the x-y plane (centre of the cylinder or box).
   [[nodiscard]] virtual double centre_x() const = 0;
   [[nodiscard]] virtual double centre_y() const = 0;
@@ -71,6 +82,10 @@ class CylinderCell final : public TriaxialCell {
   [[nodiscard]] double mean_lateral_stress(const Simulation& sim) const override;
   [[nodiscard]] std::vector<std::size_t> servo_walls() const override;
   [[nodiscard]] double wall_area(const Simulation& sim, std::size_t wall) const override;
+  [[nodiscard]] double crossing_distance(const Simulation& sim, std::size_t wall) const override;
+  // The rings: their friction carries axial force between the fixed bottom
+  // platen and the servo-controlled top one.
+  [[nodiscard]] std::vector<std::size_t> friction_locking_walls() const override;
   [[nodiscard]] double centre_x() const override { return 0.0; }
   [[nodiscard]] double centre_y() const override { return 0.0; }
   [[nodiscard]] int rings() const { return rings_; }
@@ -96,6 +111,11 @@ class BoxCell final : public TriaxialCell {
   [[nodiscard]] double mean_lateral_stress(const Simulation& sim) const override;
   [[nodiscard]] std::vector<std::size_t> servo_walls() const override;
   [[nodiscard]] double wall_area(const Simulation& sim, std::size_t wall) const override;
+  [[nodiscard]] double crossing_distance(const Simulation& sim, std::size_t wall) const override;
+  // All six: platen friction carries the lateral force between x_min and
+  // x_max (y_min and y_max), lateral friction the axial force between the
+  // platens and the force along the other lateral axis.
+  [[nodiscard]] std::vector<std::size_t> friction_locking_walls() const override;
   [[nodiscard]] double centre_x() const override { return x0_ + 0.5 * lx_; }
   [[nodiscard]] double centre_y() const override { return y0_ + 0.5 * ly_; }
   // Current side lengths along x and y [m].

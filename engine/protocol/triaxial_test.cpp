@@ -11,8 +11,10 @@
 #include "engine/core/errors.hpp"
 #include "engine/io/vtk_writer.hpp"
 #include "engine/measure/middle_layers.hpp"
+#include "engine/protocol/consolidation.hpp"
 #include "engine/protocol/psd.hpp"
 #include "engine/protocol/specimen.hpp"
+#include "engine/protocol/time_step.hpp"
 #include "engine/protocol/triaxial_cell.hpp"
 
 namespace triaxcal::engine {
@@ -109,50 +111,58 @@ void TestRun::grow() {
 }
 
 // Servo-controlled isotropic consolidation to sigma3 until every wall's
-// window-mean stress is within the tolerance, in two successive windows.
+// window-mean stress is within the tolerance, in two successive windows
+// (ConsolidationMonitor); a wall left without particles ends it at once.
 void TestRun::consolidate(const char* phase) {
   const double s3 = spec_.confining_pressure;
   cell_->attach_servos(*sim_, s3, true, s3);
-  const long window = std::max(50L, std::lround(kWindowServoTimes / spec_.servo.relaxation));
   const std::size_t walls = sim_->walls().size();
-  std::vector<double> sum(walls, 0.0);
-  int good_windows = 0;
+  ConsolidationCriteria criteria;
+  criteria.target_stress = s3;
+  criteria.tolerance = spec_.consolidation_tolerance;
+  criteria.window_steps = std::max(50L, std::lround(kWindowServoTimes / spec_.servo.relaxation));
+  std::vector<std::string> names;
+  for (std::size_t w = 0; w < walls; ++w) {
+    names.push_back(sim_->walls()[w].name);
+    criteria.contact_patience.push_back(consolidation_contact_patience(
+        cell_->crossing_distance(*sim_, w), spec_.servo.max_speed, sim_->settings().time_step));
+  }
+  ConsolidationMonitor monitor(std::move(names), std::move(criteria));
   last_report_ = -1;
   // The budget covers growth and consolidation together.
   const std::uint64_t growth = grown_here_ ? static_cast<std::uint64_t>(spec_.growth_steps) : 0;
   const std::uint64_t budget =
       static_cast<std::uint64_t>(spec_.max_preparation_steps) - std::min<std::uint64_t>(growth, spec_.max_preparation_steps);
-  long in_window = 0;
+  std::vector<ConsolidationMonitor::WallReading> readings(walls);
   while (true) {
-    if (sim_->steps_done() >= budget) {
-      std::string detail;
-      for (std::size_t w = 0; w < walls; ++w)
-        detail += fmt::format(" {}={:.1f}kPa", sim_->walls()[w].name, sum[w] / std::max(1L, in_window) / 1e3);
+    if (sim_->steps_done() >= budget)
       throw SimulationError(fmt::format(
           "{} did not hold sigma3 = {:.1f} kPa within {:.1f} % after {} steps (run.max_preparation_steps);"
-          " last stresses:{}",
-          phase, s3 / 1e3, 100 * spec_.consolidation_tolerance, spec_.max_preparation_steps, detail));
-    }
+          " last window's stresses:{}",
+          phase, s3 / 1e3, 100 * spec_.consolidation_tolerance, spec_.max_preparation_steps,
+          monitor.window_means_text()));
     step();
     // Stresses on every wall: platens on the cross-section, lateral on their area.
     const double area = cell_->cross_section(*sim_);
-    sum[kBottomPlaten] += sim_->walls()[kBottomPlaten].normal_force / area;
-    sum[kTopPlaten] += sim_->walls()[kTopPlaten].normal_force / area;
+    readings[kBottomPlaten].stress = sim_->walls()[kBottomPlaten].normal_force / area;
+    readings[kTopPlaten].stress = sim_->walls()[kTopPlaten].normal_force / area;
     const auto lateral = cell_->lateral_stresses(*sim_);
-    for (std::size_t k = 0; k < lateral.size(); ++k) sum[TriaxialCell::first_lateral() + k] += lateral[k];
-    if (++in_window < window) continue;
-    bool ok = true;
-    // Every wall, fixed ones included: a box's fixed walls must balance too.
-    for (std::size_t w = 0; w < walls; ++w)
-      if (std::abs(sum[w] / in_window - s3) > spec_.consolidation_tolerance * s3) ok = false;
-    good_windows = ok ? good_windows + 1 : 0;
-    result_.consolidated_wall_stress.assign(walls, 0.0);
-    for (std::size_t w = 0; w < walls; ++w) result_.consolidated_wall_stress[w] = sum[w] / in_window;
-    std::fill(sum.begin(), sum.end(), 0.0);
-    in_window = 0;
+    for (std::size_t k = 0; k < lateral.size(); ++k) readings[TriaxialCell::first_lateral() + k].stress = lateral[k];
+    for (std::size_t w = 0; w < walls; ++w) {
+      readings[w].contacts = sim_->walls()[w].contacts;
+      readings[w].crossing_distance = cell_->crossing_distance(*sim_, w);
+    }
+    const std::size_t windows_before = monitor.windows_done();
+    const ConsolidationMonitor::State state = monitor.add_step(readings);
+    if (state == ConsolidationMonitor::State::unreachable)
+      throw SimulationError(fmt::format("{} cannot reach sigma3 = {:.1f} kPa: {} (after {} steps; last window's stresses:{})",
+                                        phase, s3 / 1e3, monitor.reason(), sim_->steps_done(),
+                                        monitor.window_means_text()));
+    if (monitor.windows_done() == windows_before) continue;
+    result_.consolidated_wall_stress = monitor.window_means();
     check_cancelled();
     report(phase, static_cast<double>(sim_->steps_done()) / static_cast<double>(budget));
-    if (good_windows >= 2) return;
+    if (state == ConsolidationMonitor::State::consolidated) return;
   }
 }
 
@@ -279,9 +289,7 @@ void TestRun::build(Particles particles, const Packing* packing) {
   for (double r : particles.radius) d_min = std::min(d_min, 2.0 * r / size_ratio_);
   SimulationSettings set;
   const double r_min = 0.5 * d_min;
-  set.time_step = spec_.timestep_fraction *
-                  hertz::rayleigh_time_step(r_min, spec_.material.density, spec_.material.young_modulus,
-                                            spec_.material.poisson_ratio);
+  set.time_step = run_time_step(spec_, r_min);
   set.skin = spec_.skin_fraction * r_min;
   set.threads = spec_.threads;
   set.local_damping = spec_.preparation_damping;
@@ -351,10 +359,25 @@ TriaxialResult TestRun::run() {
         "D/d50 = {:.1f} is below 5: the specimen is too few particles across to be representative",
         result_.specimen_to_d50));
   result_.porosity_prepared = 1.0 - solid_volume(sim_->particles()) / cell_->volume(*sim_);
+  if (spec_.shape == SpecimenShape::box && spec_.lateral_rings > 1)
+    result_.warnings.push_back(fmt::format(
+        "boundary.lateral_rings = {} has no effect on a box specimen: its lateral boundary is four rigid "
+        "walls (rings are the cylinder's)",
+        spec_.lateral_rings));
 
   if (generated || options_.consolidate) {
+    // First at the preparation friction and without the wall friction that
+    // could hold a fixed wall off sigma3 (TriaxialCell::friction_locking_walls).
+    std::vector<std::pair<std::size_t, double>> wall_friction;
+    for (std::size_t w : cell_->friction_locking_walls()) {
+      double& mu = sim_->walls()[w].coefficients.friction;
+      wall_friction.emplace_back(w, mu);
+      mu = 0.0;
+    }
     consolidate("consolidation");
-    // Restore the real friction and let the packing settle at sigma3 again.
+    // Restore the real friction and let the packing settle at sigma3 again:
+    // switched on at rest, friction changes no force, so every wall stays balanced.
+    for (const auto& [w, mu] : wall_friction) sim_->walls()[w].coefficients.friction = mu;
     sim_->particle_contact().friction = spec_.material.sliding_friction;
     consolidate("consolidation");
   }

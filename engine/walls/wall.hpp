@@ -3,6 +3,8 @@
 // MercuryDPM's BaseWall::getDistanceAndNormal): each wall answers, for a
 // particle centre, the distance to its surface and the unit normal from
 // the wall towards the particle. Walls reuse the particle contact law.
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <variant>
 
@@ -20,10 +22,27 @@ struct PlaneGeometry {
 // The inside of a vertical cylinder (axis parallel to z through (cx, cy)),
 // acting only on particles whose centre lies in z_min <= z < z_max: one
 // ring of a stacked lateral boundary.
+//
+// Stacked rings form one membrane: the surface radius runs linearly from
+// `radius` at the band's centre z_centre to radius + offset_below (offset_above)
+// at half_height below (above) it, the midpoint with the neighbouring ring,
+// and stays there beyond. Rings with steps between them instead kicked a
+// particle whose centre crossed a band edge into the smaller ring by the
+// whole step (up to 0.4 mm against overlaps of 0.02 mm): such a particle
+// chattered across the edge, and its kicks held that ring's mean stress 2-3 %
+// off sigma3 for good. Offsets 0: a plain cylinder.
 struct CylinderGeometry {
   double cx = 0.0, cy = 0.0;
   double radius = 0.0;
   double z_min = -INFINITY, z_max = INFINITY;
+  double z_centre = 0.0, half_height = INFINITY;
+  double offset_below = 0.0, offset_above = 0.0;  // [m]
+
+  // Surface radius at height z.
+  [[nodiscard]] double radius_at(double z) const {
+    const double t = std::min(1.0, std::abs(z - z_centre) / half_height);
+    return radius + t * (z < z_centre ? offset_below : offset_above);
+  }
 };
 
 using WallGeometry = std::variant<PlaneGeometry, CylinderGeometry>;
@@ -60,7 +79,9 @@ inline SurfacePoint surface_point(const WallGeometry& g, const Vec3& c) {
   const double rho = std::sqrt(dx * dx + dy * dy);
   const bool active = c.z >= cyl.z_min && c.z < cyl.z_max && rho > 0.0;
   const Vec3 inward = rho > 0.0 ? Vec3{-dx / rho, -dy / rho, 0.0} : Vec3{1.0, 0.0, 0.0};
-  return {cyl.radius - rho, inward, active};
+  // The radial distance: the membrane's slope between rings (a few %) is
+  // left out of the normal, so a ring carries radial force only.
+  return {cyl.radius_at(c.z) - rho, inward, active};
 }
 
 // Velocity of the wall surface where it touches a particle with normal n.

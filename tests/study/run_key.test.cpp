@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include "engine/version.hpp"
 #include "study/design.hpp"
 #include "study/spec_file.hpp"
 
@@ -31,7 +32,12 @@ TEST_CASE("run and packing keys of a fixed spec are those results databases alre
   // Both keys were computed for this spec by the earlier SHA-1
   // implementation; stored runs and packings are found by them, so they
   // may change only with the canonical text's format or the engine version.
+  // Pinned at engine 0.1.0, the version that stored them; the current
+  // version's keys are the same digest of the same text.
   const auto spec = fixed_spec();
-  CHECK(study::run_key(spec) == "38c0697ea5a1b365173dc661c56da4b5e00412a3");
-  CHECK(study::packing_key(spec) == "b602a7b672e4d47144cbe84ae63d9410551da4ba");
+  CHECK(study::run_key(spec, "0.1.0") == "38c0697ea5a1b365173dc661c56da4b5e00412a3");
+  CHECK(study::packing_key(spec, "0.1.0") == "b602a7b672e4d47144cbe84ae63d9410551da4ba");
+  CHECK(study::run_key(spec) == study::run_key(spec, engine::kEngineVersion));
+  CHECK(study::packing_key(spec) == study::packing_key(spec, engine::kEngineVersion));
+  CHECK(study::run_key(spec, "0.1.0") != study::run_key(spec, "0.1.1"));
 }
