@@ -96,9 +96,10 @@ constexpr std::array kTable = {
   ParameterInfo{"run.seed", K::integer, "", 1.0, 0.0, 2147483647.0,
     "seed of the packing generator; different seeds give different packings"},
   ParameterInfo{"run.threads", K::integer, "", 1.0, 1.0, 256.0,
-    "OpenMP threads inside one run (results are identical for any count)"},
+    "threads inside one run (results are identical for any count)"},
   ParameterInfo{"run.timestep_fraction", K::real, "", 0.2, 0.01, 0.5,
-    "time step as a fraction of the Rayleigh time step"},
+    "time step as a fraction of the Rayleigh time step; below restitution 0.5 the step is shortened "
+    "by the tangential dashpots' damped stability limit relative to that at e = 0.5 (x 0.59 at e = 0.1)"},
   ParameterInfo{"run.neighbor_skin_fraction", K::real, "", 0.4, 0.01, 2.0,
     "Verlet skin as a fraction of the smallest particle radius"},
   ParameterInfo{"run.local_damping", K::real, "", 0.0, 0.0, 0.9,
