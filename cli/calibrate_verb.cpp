@@ -1,4 +1,4 @@
-// `triaxcal calibrate DESIGN.toml [--db FILE] [--out DIR] [--jobs N] [--mode surrogate|direct]`:
+// `triaxcal calibrate DESIGN.toml [--db FILE] [--out DIR] [--jobs N] [--mode surrogate|direct] [--dry-run]`:
 // calibrate the free parameters of a design's [calibration] section against
 // its recordings, verifying with DEM runs stored in the results database.
 #include <algorithm>
@@ -14,11 +14,15 @@
 #include "cli/interrupt.hpp"
 #include "cli/verbs.hpp"
 #include "engine/core/errors.hpp"
+#include "engine/protocol/triaxial_test.hpp"
 #include "reports/calibration_report.hpp"
 #include "reports/report.hpp"
 #include "study/calibration/calibration.hpp"
+#include "study/calibration/calibration_plan.hpp"
 #include "study/calibration/db_evaluator.hpp"
 #include "study/design.hpp"
+#include "study/plan_text.hpp"
+#include "study/throughput_cache.hpp"
 
 namespace triaxcal::cli {
 namespace {
@@ -33,6 +37,8 @@ struct CalibrateArgs {
   std::string mode;
   int jobs = 0;
   int budget = 0;
+  bool dry_run = false;
+  bool measure_throughput = false;
   std::vector<std::string> evaluate;  // key=value of every free parameter: misfit of that point only
 };
 
@@ -72,6 +78,23 @@ void evaluate_point(const CalibrateArgs& a, const study::Design& design, const s
   fmt::print("{}\n", j.dump(2));
 }
 
+// The calibration's cost before it starts: its budget of runs at the
+// engine throughput measured on this machine (study/calibration/calibration_plan.hpp).
+// A signal during the throughput's first measurement stops the verb like
+// one during its runs (nothing has run yet).
+std::string plan_text(const CalibrateArgs& a, const study::Design& design,
+                      const study::calibration::CalibrationSpec& spec, const results_db::ResultsDb& db, int jobs) {
+  const auto plan = study::calibration::plan_calibration(design, spec, db);
+  try {
+    const auto throughput = study::throughput_for_this_build(study::default_throughput_cache_file(),
+                                                             a.measure_throughput, [] { return interrupted(); });
+    return study::calibration::calibration_plan_text(design, spec, plan, throughput, jobs);
+  } catch (const engine::RunCancelled&) {
+    stop_if_interrupted(kInterruptedMessage);
+    throw;
+  }
+}
+
 void run(const CalibrateArgs& a) {
   const study::Design design = study::read_design_file(a.design);
   if (design.kind != study::DesignKind::calibrate && design.kind != study::DesignKind::diagnose)
@@ -83,6 +106,14 @@ void run(const CalibrateArgs& a) {
   if (a.budget > 0) spec.budget_runs = a.budget;
   const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
+  if (a.dry_run) {
+    // A plan needs no database: without one, nothing is stored yet.
+    const auto db = std::filesystem::exists(a.db) ? results_db::ResultsDb::open(a.db, true)
+                                                  : results_db::ResultsDb::open(":memory:");
+    fmt::print("{}", plan_text(a, design, spec, db, jobs));
+    fmt::print(stderr, "{}", study::machine_load_note(jobs));
+    return;
+  }
   auto db = results_db::ResultsDb::open(a.db);
   install_interrupt_handler();
   study::RunnerOptions options;
@@ -96,6 +127,7 @@ void run(const CalibrateArgs& a) {
     evaluate_point(a, design, spec, evaluator);
     return;
   }
+  fmt::print(stderr, "{}{}", plan_text(a, design, spec, db, jobs), study::machine_load_note(jobs));
   for (const auto& t : spec.targets)
     fmt::print(stderr, "test {:g} kPa{}: {} ({})\n", t.confining_pressure_kPa, t.held_out ? " (held out)" : "",
                t.source, t.porosity_note);
@@ -150,6 +182,12 @@ void add_calibrate_verb(CLI::App& app) {
   verb->add_option("--mode", args->mode, "surrogate (default) or direct (NLopt drives DEM runs)")
       ->check(CLI::IsMember({"surrogate", "direct"}));
   verb->add_option("--budget", args->budget, "override calibration.budget_runs")->check(CLI::Range(1, 1000000));
+  verb->add_flag("--dry-run", args->dry_run,
+                 "print the plan and its cost, run nothing: at most budget_runs x the cost of a run, in"
+                 " particle-timesteps and wall time, from the protocol and the engine's throughput measured on this"
+                 " machine (once per build)");
+  verb->add_flag("--measure-throughput", args->measure_throughput,
+                 "measure the engine's throughput again rather than use the figure cached for this build");
   verb->add_option("--evaluate", args->evaluate,
                    "only evaluate this point (KEY=VALUE for each free parameter): its misfit per test, as JSON")
       ->delimiter(',');

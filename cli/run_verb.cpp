@@ -12,7 +12,9 @@
 #include "cli/verbs.hpp"
 #include "study/design.hpp"
 #include "study/mpi_executor.hpp"
+#include "study/plan_text.hpp"
 #include "study/runner.hpp"
+#include "study/throughput_cache.hpp"
 
 namespace triaxcal::cli {
 namespace {
@@ -23,35 +25,13 @@ struct RunArgs {
   int jobs = 0;
   bool dry_run = false;
   bool retry_failed = false;
+  bool measure_throughput = false;
 };
 
 std::string hostname() {
   char buf[256] = {};
   if (gethostname(buf, sizeof buf - 1) != 0) return "unknown";
   return buf;
-}
-
-std::string duration_text(double s) {
-  if (s < 0) return "unknown";
-  if (s < 90) return fmt::format("{:.0f} s", s);
-  if (s < 5400) return fmt::format("{:.1f} min", s / 60);
-  return fmt::format("{:.1f} h", s / 3600);
-}
-
-void print_plan(const study::Design& d, const study::StudyPlan& p, int jobs) {
-  fmt::print("study {} ({}): {} runs = {} points x {} pressures x {} seeds\n", d.name, study::to_string(d.kind),
-             p.total, p.total / std::max<std::size_t>(1, d.confining_pressures_kPa.size() * d.seeds.size()),
-             d.confining_pressures_kPa.size(), d.seeds.size());
-  fmt::print("  stored: {} done, {} failed; to run: {}\n", p.stored_done, p.stored_failed, p.to_run);
-  fmt::print("  packing cache: {} runs reuse a stored specimen, {} share one prepared in this plan\n",
-             p.packings_cached, p.packings_shared);
-  fmt::print("  estimated cost: {:.3g} particle-timesteps (the cache saves {:.3g})\n", p.particle_steps,
-             p.particle_steps_saved);
-  if (p.measured_throughput)
-    fmt::print("  estimated wall time: {} on {} workers (measured {:.3g} particle-timesteps/s per run)\n",
-               duration_text(p.particle_steps / *p.measured_throughput / jobs), jobs, *p.measured_throughput);
-  else
-    fmt::print("  estimated wall time: unknown until runs are stored (no measured throughput yet)\n");
 }
 
 // Under mpirun: rank 0 runs the study on the other ranks; workers serve.
@@ -96,7 +76,11 @@ void run(const RunArgs& a) {
     // A plan needs no database: without one, nothing is stored yet.
     auto db = std::filesystem::exists(a.db) ? results_db::ResultsDb::open(a.db, true)
                                             : results_db::ResultsDb::open(":memory:");
-    print_plan(design, study::plan_study(design, db, a.retry_failed), jobs);
+    const auto plan = study::plan_study(design, db, a.retry_failed);
+    const auto throughput =
+        study::throughput_for_this_build(study::default_throughput_cache_file(), a.measure_throughput);
+    fmt::print("{}", study::study_plan_text(design, plan, throughput, jobs));
+    fmt::print(stderr, "{}", study::machine_load_note(jobs));
     return;
   }
   auto db = results_db::ResultsDb::open(a.db);
@@ -112,14 +96,14 @@ void run(const RunArgs& a) {
     const double fraction = todo > 0 ? static_cast<double>(p.done + p.failed) / todo : 1.0;
     bar.update(design.name, fraction,
                fmt::format("{} done, {} failed, {} running, {} to go, ETA {}", p.done + p.stored, p.failed,
-                           p.in_flight, p.remaining, duration_text(p.eta_seconds)));
+                           p.in_flight, p.remaining, study::duration_text(p.eta_seconds)));
   };
   const study::RunnerReport r = study::run_study(design, db, options);
   bar.finish();
   fmt::print("study {}: {} runs, {} were stored, {} done now, {} failed, {} interrupted{} in {}\n", design.name,
              r.total, r.already_done, r.done, r.failed, r.interrupted,
              r.skipped_failed ? fmt::format(", {} stored failures skipped (--retry-failed)", r.skipped_failed) : "",
-             duration_text(r.wall_seconds));
+             study::duration_text(r.wall_seconds));
   fmt::print("database {}: {:.2f} % of the wall time in the database\n", a.db,
              r.wall_seconds > 0 ? 100.0 * r.database_seconds / r.wall_seconds : 0.0);
   stop_if_interrupted("interrupted: finished runs are stored; run the design again to complete it");
@@ -136,7 +120,14 @@ void add_run_verb(CLI::App& app) {
   verb->add_option("design", args->design, "design file (TOML)")->required()->check(CLI::ExistingFile);
   verb->add_option("--db", args->db, "results database (created when missing)");
   verb->add_option("--jobs", args->jobs, "parallel runs (default: all cores)")->check(CLI::Range(1, 4096));
-  verb->add_flag("--dry-run", args->dry_run, "print the plan and its cost; run nothing");
+  verb->add_flag("--dry-run", args->dry_run,
+                 "print the plan and its cost, run nothing: particle-timesteps and wall time per run and in total,"
+                 " from the protocol (time step, strain rate and final strain, growth and consolidation) and the"
+                 " engine's throughput measured on this machine (once per build); at a fixed inertial number a"
+                 " test's steps grow as sqrt(E / p)");
+  verb->add_flag("--measure-throughput", args->measure_throughput,
+                 "with --dry-run: measure the engine's throughput again rather than use the figure cached for this"
+                 " build");
   verb->add_flag("--retry-failed", args->retry_failed, "run stored failures again");
   verb->callback([args] { run(*args); });
 }

@@ -14,10 +14,7 @@
 #include <set>
 #include <thread>
 
-#include "engine/contact/contact_law.hpp"
 #include "engine/io/packing_io.hpp"
-#include "engine/protocol/psd.hpp"
-#include "engine/protocol/specimen.hpp"
 #include "engine/protocol/triaxial_test.hpp"
 #include "engine/version.hpp"
 #include "study/run_outcome.hpp"
@@ -44,18 +41,6 @@ results_db::RunRecord record_of(const RunSpec& run) {
   return r;
 }
 
-// Rough cost of one run in particle-timesteps: growth, consolidation (as
-// many steps again as the growth, a typical figure) and shear.
-double estimated_particle_steps(const engine::TriaxialSpec& s) {
-  const double scale = engine::specimen_scale_factor(s);
-  const double r_min = 0.5 * scale * s.psd.front().diameter;
-  const double dt = s.timestep_fraction * engine::hertz::rayleigh_time_step(r_min, s.material.density,
-                                                                            s.material.young_modulus,
-                                                                            s.material.poisson_ratio);
-  const double shear = s.final_axial_strain / (s.axial_strain_rate * dt);
-  return static_cast<double>(s.particle_count) * (2.0 * s.growth_steps + shear);
-}
-
 bool needs_run(const std::optional<results_db::RunRecord>& stored, bool retry_failed) {
   if (!stored) return true;
   if (stored->status == results_db::RunStatus::done) return false;
@@ -76,20 +61,20 @@ StudyPlan plan_study(const Design& design, const results_db::ResultsDb& db, bool
     if (stored && stored->status == results_db::RunStatus::failed) ++plan.stored_failed;
     if (!needs_run(stored, retry_failed)) continue;
     ++plan.to_run;
-    const double cost = estimated_particle_steps(run.spec);
-    plan.particle_steps += cost;
     const std::string pk = packing_key(run.spec);
-    const double growth = static_cast<double>(run.spec.particle_count) * run.spec.growth_steps;
+    bool grows = true;
     if (db.find_packing(pk)) {
       ++plan.packings_cached;
-      plan.particle_steps_saved += growth;
+      grows = false;
     } else if (!packings_planned.insert(pk).second) {
       ++plan.packings_shared;
-      plan.particle_steps_saved += growth;
+      grows = false;
     }
+    const RunCost cost = estimate_run_cost(run.spec, grows);
+    plan.particle_steps += cost.particle_steps();
+    if (!grows) plan.particle_steps_saved += static_cast<double>(cost.particles) * run.spec.growth_steps;
+    plan.runs.push_back(cost);
   }
-  plan.particle_steps -= plan.particle_steps_saved;
-  plan.measured_throughput = db.measured_particle_steps_per_second();
   return plan;
 }
 

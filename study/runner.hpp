@@ -16,6 +16,7 @@
 #include <string>
 
 #include "results_db/results_db.hpp"
+#include "study/cost_model.hpp"
 #include "study/design.hpp"
 
 namespace triaxcal::study {
@@ -45,7 +46,9 @@ struct RunnerReport {
   double database_seconds = 0.0;  // time the writer spent in the database
 };
 
-// The plan of a design against a database, without running anything.
+// The plan of a design against a database, without running anything. The
+// costs come from each run's protocol (study/cost_model.hpp); the database
+// only says which runs and packings are stored.
 struct StudyPlan {
   int total = 0;
   int stored_done = 0;
@@ -53,9 +56,9 @@ struct StudyPlan {
   int to_run = 0;
   int packings_cached = 0;   // runs whose prepared packing is stored already
   int packings_shared = 0;   // runs that can reuse a packing another run of the plan prepares
+  std::vector<RunCost> runs;          // the runs to do, in plan order
   double particle_steps = 0.0;        // estimated cost of the runs to do
-  double particle_steps_saved = 0.0;  // by the packing cache
-  std::optional<double> measured_throughput;  // particle-steps per second of stored runs
+  double particle_steps_saved = 0.0;  // by the packing cache (the growth it skips)
 };
 
 StudyPlan plan_study(const Design& design, const results_db::ResultsDb& db, bool retry_failed = false);

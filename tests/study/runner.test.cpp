@@ -194,3 +194,46 @@ TEST_CASE("mpirun: rank 0 writes, the other ranks run; the database matches a th
   }
   fs::remove_all(dir);
 }
+
+TEST_CASE("a plan's cost comes from the protocol, not from what runs are stored", "[study][runner][cost]") {
+  const auto dir = fresh_dir("plan");
+  const study::Design design = study::read_design_file(kTinyDesign);
+  auto empty = results_db::ResultsDb::open(":memory:");
+  const study::StudyPlan fresh = study::plan_study(design, empty);
+  REQUIRE(fresh.to_run == 12);
+  REQUIRE(fresh.runs.size() == 12);
+  // A packing depends on the rolling friction and the seed, not on the
+  // sliding friction or the pressure: 2 x 2 packings prepared, 8 runs
+  // reuse one of them.
+  CHECK(fresh.packings_shared == 8);
+  double sum = 0.0;
+  for (const auto& r : fresh.runs) sum += r.particle_steps();
+  CHECK(fresh.particle_steps == Approx(sum));
+  CHECK(fresh.particle_steps_saved == Approx(8.0 * 300 * design.base.growth_steps));
+
+  // A database holding another study's runs, with a throughput far from
+  // this machine's, changes nothing.
+  auto other = results_db::ResultsDb::open((dir / "other.db").string());
+  other.upsert_study({"elsewhere", "oat", "", ""});
+  results_db::RunRecord foreign;
+  foreign.key = "foreign-run";
+  other.attach_run("elsewhere", 0, foreign);
+  results_db::RunOutcome outcome;
+  outcome.particle_steps = 1.0e12;
+  outcome.wall_seconds = 1.0;
+  outcome.particles = 300;
+  other.store_result("foreign-run", outcome);
+  const study::StudyPlan beside = study::plan_study(design, other);
+  CHECK(beside.particle_steps == fresh.particle_steps);
+  REQUIRE(beside.runs.size() == fresh.runs.size());
+  for (std::size_t i = 0; i < beside.runs.size(); ++i) CHECK(beside.runs[i].steps() == fresh.runs[i].steps());
+
+  // A stored packing (that of the base point's rolling friction at seed 1:
+  // 2 points x 2 pressures use it) takes its growth out of the plan.
+  const auto runs = study::expand_runs(design);
+  other.store_packing(study::packing_key(runs.front().spec), 300, "# a packing\n");
+  const study::StudyPlan cached = study::plan_study(design, other);
+  CHECK(cached.packings_cached == 4);
+  CHECK(fresh.particle_steps - cached.particle_steps == Approx(300.0 * design.base.growth_steps));
+  fs::remove_all(dir);
+}

@@ -1,0 +1,124 @@
+// The calibration's plan (study/calibration/calibration_plan.hpp): the
+// budget's runs at the centre of the free bounds, who prepares packings,
+// the spread over the bounds, and the wall time a point at a time.
+#include "study/calibration/calibration_plan.hpp"
+
+#include <catch2/catch.hpp>
+#include <fmt/core.h>
+
+#include "study/design.hpp"
+
+using namespace triaxcal;
+using namespace triaxcal::study;
+
+namespace {
+
+// Two target tests (100 and 300 kPa), targets given as responses (no
+// recordings needed), 300 spheres.
+Design design_with(const std::string& free, int budget) {
+  return design_from_text(fmt::format(R"(
+[study]
+name = "plan"
+kind = "calibrate"
+seeds = [1]
+[base.material]
+sliding_friction = 0.5
+young_modulus_MPa = 100.0
+[base.specimen]
+diameter_mm = 15.0
+height_mm = 30.0
+particle_count = 300
+psd = [[0.3, 0.0], [0.35, 0.5], [0.4, 1.0]]
+[base.test]
+axial_strain_rate_per_s = 2.0
+final_axial_strain = 0.03
+[base.run]
+growth_steps = 1000
+[calibration]
+targets = {{ "100" = {{ phi_peak_deg = 35.0 }}, "300" = {{ phi_peak_deg = 33.0 }} }}
+objective = "responses"
+free = {{ {} }}
+budget_runs = {}
+replicate_seeds = 1
+)",
+                                  free, budget),
+                      "plan.toml");
+}
+
+}  // namespace
+
+TEST_CASE("a calibration plan costs its budget of runs at the centre of the free bounds", "[calibration][cost]") {
+  const Design design = design_with(R"("material.sliding_friction" = [0.2, 0.8], "material.young_modulus_MPa" = [25.0, 400.0])", 10);
+  const auto spec = calibration::read_calibration_spec(design);
+  auto db = results_db::ResultsDb::open(":memory:");
+  const auto plan = calibration::plan_calibration(design, spec, db);
+  REQUIRE(plan.runs.size() == 10);
+  CHECK(plan.runs_per_point == 2);
+  // E spans a factor 16: searched in log space, its centre is 100 MPa.
+  CHECK(plan.centre[0] == Approx(0.5));
+  CHECK(plan.centre[1] == Approx(100.0));
+  // E enters the packing: every run prepares its own.
+  CHECK(plan.packing_follows_free);
+  CHECK(plan.packings_prepared == 10);
+  double sum = 0.0;
+  for (const auto& r : plan.runs) {
+    CHECK(r.growth_steps == 1000);
+    sum += r.particle_steps();
+  }
+  CHECK(plan.particle_steps == Approx(sum));
+  // The shear steps go as sqrt(E): E from 25 to 400 MPa spans them by 4.
+  CHECK(plan.run_particle_steps_min < plan.runs.front().particle_steps());
+  CHECK(plan.run_particle_steps_max > plan.runs.front().particle_steps());
+  const auto at = [&](double e) {
+    engine::TriaxialSpec s = calibration::spec_for(design, spec, spec.targets[0], {0.5, e}, 1);
+    return static_cast<double>(estimate_run_cost(s, true).shear_steps);
+  };
+  CHECK(at(400.0) / at(25.0) == Approx(4.0).epsilon(2e-3));
+}
+
+TEST_CASE("with only the sliding friction free, the runs share their packings", "[calibration][cost]") {
+  const Design design = design_with(R"("material.sliding_friction" = [0.2, 0.8])", 12);
+  const auto spec = calibration::read_calibration_spec(design);
+  auto db = results_db::ResultsDb::open(":memory:");
+  const auto plan = calibration::plan_calibration(design, spec, db);
+  CHECK_FALSE(plan.packing_follows_free);
+  // One packing serves both pressures at seed 1, one more the replicate seed.
+  CHECK(plan.packings_prepared == 2);
+  CHECK(plan.runs.front().growth_steps == 1000);
+  CHECK(plan.runs[1].growth_steps == 0);
+  CHECK(plan.runs[10].growth_steps == 1000);  // the replicate seed's, among the budget's last two runs
+  CHECK(plan.runs[11].growth_steps == 0);
+  // The sliding friction changes no step.
+  CHECK(plan.run_particle_steps_min == Approx(plan.run_particle_steps_max));
+
+  // A stored packing is not prepared again.
+  auto with_packing = results_db::ResultsDb::open(":memory:");
+  with_packing.store_packing(packing_key(calibration::spec_for(design, spec, spec.targets[0], plan.centre, 1)), 300,
+                             "# a packing\n");
+  CHECK(calibration::plan_calibration(design, spec, with_packing).packings_prepared == 1);
+}
+
+TEST_CASE("a calibration's wall time runs a point's tests together, a point at a time", "[calibration][cost]") {
+  const Design design = design_with(R"("material.young_modulus_MPa" = [25.0, 400.0])", 6);
+  const auto spec = calibration::read_calibration_spec(design);
+  auto db = results_db::ResultsDb::open(":memory:");
+  const auto plan = calibration::plan_calibration(design, spec, db);
+  const EngineThroughput t{1.0e7, 5.0e6, 1.0e7, 5.0e6};
+  double one_core = 0.0, two_workers = 0.0;
+  for (std::size_t r = 0; r < plan.runs.size(); r += 2) {
+    const double a = run_seconds(plan.runs[r], t), b = run_seconds(plan.runs[r + 1], t);
+    one_core += a + b;
+    two_workers += std::max(a, b);
+  }
+  CHECK(calibration::calibration_wall_seconds(plan, t, 1) == Approx(one_core));
+  CHECK(calibration::calibration_wall_seconds(plan, t, 2) == Approx(two_workers));
+  // More workers than a point's runs do not help.
+  CHECK(calibration::calibration_wall_seconds(plan, t, 8) == Approx(two_workers));
+
+  const std::string text = calibration::calibration_plan_text(design, spec, plan, std::nullopt, 2);
+  INFO(text);
+  CHECK(text.find("at most 6 DEM runs") != std::string::npos);
+  CHECK(text.find("2 at a time") != std::string::npos);
+  CHECK(text.find(fmt::format("estimate runs=6 particle_steps={:.6g} wall_s=unknown workers=2", plan.particle_steps)) !=
+        std::string::npos);
+}
