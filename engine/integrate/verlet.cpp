@@ -4,10 +4,8 @@
 
 namespace triaxcal::engine::verlet {
 
-void kick(Particles& p, double h, int threads) {
-  const std::size_t n = p.size();
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+void kick(Particles& p, double h, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) {
     const double a = h * p.inv_mass[i];
     p.vx[i] += a * p.fx[i];
     p.vy[i] += a * p.fy[i];
@@ -19,10 +17,8 @@ void kick(Particles& p, double h, int threads) {
   }
 }
 
-void drift(Particles& p, double dt, int threads) {
-  const std::size_t n = p.size();
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+void drift(Particles& p, double dt, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) {
     p.x[i] += dt * p.vx[i];
     p.y[i] += dt * p.vy[i];
     p.z[i] += dt * p.vz[i];
@@ -35,10 +31,8 @@ inline double damped(double f, double v, double c) {
 }
 }  // namespace
 
-void local_damping(Particles& p, double c, int threads) {
-  const std::size_t n = p.size();
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+void local_damping(Particles& p, double c, std::size_t begin, std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) {
     p.fx[i] = damped(p.fx[i], p.vx[i], c);
     p.fy[i] = damped(p.fy[i], p.vy[i], c);
     p.fz[i] = damped(p.fz[i], p.vz[i], c);

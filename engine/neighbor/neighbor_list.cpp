@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <utility>
 
 namespace triaxcal::engine {
 
@@ -87,37 +89,114 @@ void NeighborList::build(const Particles& p, double skin, int threads) {
   sx_.swap(sx); sy_.swap(sy); sz_.swap(sz);
   mx_.swap(mx); my_.swap(my); mz_.swap(mz);
 
-  // Reverse index: for each j, the pairs it is second in, ascending.
-  rev_offset_.assign(n + 1, 0);
-  for (std::uint32_t j : partner_) ++rev_offset_[j + 1];
-  for (std::size_t i = 0; i < n; ++i) rev_offset_[i + 1] += rev_offset_[i];
-  rev_pair_.resize(partner_.size());
-  std::vector<std::uint32_t> fill(rev_offset_.begin(), rev_offset_.end() - 1);
-  for (std::uint32_t k = 0; k < partner_.size(); ++k) rev_pair_[fill[partner_[k]]++] = k;
+  index_reverse();
 
+  // The rebuild rule's reference positions move on; what the particles
+  // moved since the last build adds to the drift since the renumbering.
+  const double moved = max_displacement(p, threads);
+  if (std::isfinite(moved)) drift_since_renumber_ += moved;
   x0_ = p.x;
   y0_ = p.y;
   z0_ = p.z;
   ++builds_;
 }
 
+void NeighborList::index_reverse() {
+  // For each j, the pairs it is second in, ascending.
+  const std::size_t n = particle_count();
+  rev_offset_.assign(n + 1, 0);
+  for (std::uint32_t j : partner_) ++rev_offset_[j + 1];
+  for (std::size_t i = 0; i < n; ++i) rev_offset_[i + 1] += rev_offset_[i];
+  rev_pair_.resize(partner_.size());
+  std::vector<std::uint32_t> fill(rev_offset_.begin(), rev_offset_.end() - 1);
+  for (std::uint32_t k = 0; k < partner_.size(); ++k) rev_pair_[fill[partner_[k]]++] = k;
+}
+
+void NeighborList::renumber(const std::vector<std::size_t>& new_index) {
+  const std::size_t n = particle_count();
+  if (n > 0 && new_index.size() != n)
+    throw std::invalid_argument("NeighborList::renumber: the numbering does not cover the listed particles");
+  const std::size_t np = partner_.size();
+  auto renumbered = [&](std::uint32_t i) { return static_cast<std::uint32_t>(new_index[i]); };
+
+  // Rows of the new numbering (the lower new index of each pair), filled
+  // in old pair order, then each row sorted by partner: the layout build()
+  // makes, so its history merge works on the renumbered list.
+  std::vector<std::uint32_t> offset(n + 1, 0);
+  for (std::size_t k = 0; k < np; ++k)
+    ++offset[std::min(renumbered(first_[k]), renumbered(partner_[k])) + 1];
+  for (std::size_t i = 0; i < n; ++i) offset[i + 1] += offset[i];
+  std::vector<std::uint32_t> source(np), partner(np);
+  std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
+  for (std::uint32_t k = 0; k < np; ++k) {
+    const std::uint32_t a = renumbered(first_[k]), b = renumbered(partner_[k]);
+    const std::uint32_t slot = fill[std::min(a, b)]++;
+    source[slot] = k;
+    partner[slot] = std::max(a, b);
+  }
+  std::vector<std::uint32_t> first(np);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> row;  // (partner, old pair)
+  for (std::size_t i = 0; i < n; ++i) {
+    row.clear();
+    for (std::uint32_t q = offset[i]; q < offset[i + 1]; ++q) row.emplace_back(partner[q], source[q]);
+    // A particle's partners are distinct, so the sort has one result.
+    std::sort(row.begin(), row.end());
+    for (std::uint32_t q = offset[i]; q < offset[i + 1]; ++q) {
+      partner[q] = row[q - offset[i]].first;
+      source[q] = row[q - offset[i]].second;
+      first[q] = static_cast<std::uint32_t>(i);
+    }
+  }
+
+  std::vector<double> sx(np), sy(np), sz(np), mx(np), my(np), mz(np);
+  for (std::size_t q = 0; q < np; ++q) {
+    const std::uint32_t k = source[q];
+    // Negation is exact, so a swapped pair computes the same forces.
+    const bool swapped = renumbered(first_[k]) > renumbered(partner_[k]);
+    auto carried = [swapped](double v) { return swapped ? -v : v; };
+    sx[q] = carried(sx_[k]); sy[q] = carried(sy_[k]); sz[q] = carried(sz_[k]);
+    mx[q] = carried(mx_[k]); my[q] = carried(my_[k]); mz[q] = carried(mz_[k]);
+  }
+  offset_.swap(offset);
+  first_.swap(first);
+  partner_.swap(partner);
+  sx_.swap(sx); sy_.swap(sy); sz_.swap(sz);
+  mx_.swap(mx); my_.swap(my); mz_.swap(mz);
+  index_reverse();
+
+  if (x0_.size() == new_index.size()) {
+    std::vector<double> x0(x0_.size()), y0(y0_.size()), z0(z0_.size());
+    for (std::size_t i = 0; i < new_index.size(); ++i) {
+      x0[new_index[i]] = x0_[i];
+      y0[new_index[i]] = y0_[i];
+      z0[new_index[i]] = z0_[i];
+    }
+    x0_.swap(x0);
+    y0_.swap(y0);
+    z0_.swap(z0);
+  }
+  drift_since_renumber_ = 0.0;
+}
+
 PairHistoryArrays NeighborList::history_arrays() {
   return {sx_.data(), sy_.data(), sz_.data(), mx_.data(), my_.data(), mz_.data()};
 }
 
-double NeighborList::max_displacement(const Particles& p, int threads) const {
+double NeighborList::max_displacement(const Particles& p, int /*threads*/) const {
+  return std::sqrt(max_squared_displacement(p, 0, p.size()));
+}
+
+double NeighborList::max_squared_displacement(const Particles& p, std::size_t begin, std::size_t end) const {
   if (x0_.size() != p.size()) return INFINITY;
   double worst = 0.0;
   bool not_finite = false;
-  const std::size_t n = p.size();
-#pragma omp parallel for num_threads(threads) schedule(static) reduction(max : worst) reduction(|| : not_finite)
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     const double dx = p.x[i] - x0_[i], dy = p.y[i] - y0_[i], dz = p.z[i] - z0_[i];
     const double d2 = dx * dx + dy * dy + dz * dz;
     worst = std::max(worst, d2);
     not_finite = not_finite || !std::isfinite(d2);
   }
-  return not_finite ? NAN : std::sqrt(worst);
+  return not_finite ? NAN : worst;
 }
 
 }  // namespace triaxcal::engine

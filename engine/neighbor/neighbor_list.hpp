@@ -21,8 +21,28 @@ class NeighborList {
   // the previous list is kept; new pairs start with none.
   void build(const Particles& p, double skin, int threads);
 
-  // Largest displacement of any particle since the last build [m].
+  // Largest squared displacement since the last build of the particles
+  // [begin, end) [m²]; NaN when one is not finite, infinity when the list
+  // was not built for these particles. The caller splits the range over
+  // threads and takes the maximum (exact in any order).
+  [[nodiscard]] double max_squared_displacement(const Particles& p, std::size_t begin, std::size_t end) const;
+  // The same over every particle, as a distance [m] (the threads argument is
+  // kept for callers; the loop is serial).
   [[nodiscard]] double max_displacement(const Particles& p, int threads) const;
+
+  // Follows a renumbering of the particles (new_index[old] = new, as the
+  // particles are reordered by Particles::permute): the same pairs, each
+  // with its history, and the rebuild rule's reference positions, all in
+  // the new numbering and in the layout build() makes. A pair whose members
+  // swap order (the first member is always the lower index) has its history
+  // negated: the tangential spring and the rolling moment are those of the
+  // first particle relative to the second, so the pair kernel then gives
+  // every particle the same force and torque as before, bit for bit.
+  void renumber(const std::vector<std::size_t>& new_index);
+  // Upper bound on how far any particle has moved since the particles were
+  // last renumbered (or since the first build) [m]: the sum, over the
+  // builds since then, of the largest displacement between two builds.
+  [[nodiscard]] double drift_since_renumber() const { return drift_since_renumber_; }
 
   [[nodiscard]] std::size_t pair_count() const { return partner_.size(); }
   [[nodiscard]] std::size_t particle_count() const { return offset_.empty() ? 0 : offset_.size() - 1; }
@@ -45,11 +65,15 @@ class NeighborList {
   [[nodiscard]] const std::vector<std::uint32_t>& reverse_pair() const { return rev_pair_; }
 
  private:
+  // Rebuilds rev_offset_ and rev_pair_ from partner_.
+  void index_reverse();
+
   CellGrid grid_;
   std::vector<std::uint32_t> offset_, first_, partner_;
   std::vector<double> sx_, sy_, sz_, mx_, my_, mz_;
   std::vector<std::uint32_t> rev_offset_, rev_pair_;
   std::vector<double> x0_, y0_, z0_;
+  double drift_since_renumber_ = 0.0;
   std::uint64_t builds_ = 0;
 };
 

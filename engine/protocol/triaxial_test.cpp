@@ -185,6 +185,9 @@ ShearRow TestRun::sample(double h0, double v0, const MiddleLayers& gauge, double
   // Love-Weber stress of the middle three layers (between their bounding planes).
   const auto mid = gauge.middle_layer_indices();
   const auto& planes = gauge.plane_ids();
+  // The engine re-sorts particles in memory as they move: map ids afresh.
+  const Particles& now = sim.particles();
+  for (std::size_t i = 0; i < now.size(); ++i) id_to_index_[static_cast<std::size_t>(now.id[i])] = i;
   auto plane_z = [&](int k) {
     // The tagged plane particles' current mean height.
     const Particles& p = sim.particles();
@@ -226,7 +229,7 @@ void TestRun::shear() {
   layers.layers = spec_.middle_layers;
   layers.span_fraction = spec_.middle_span_fraction;
   const MiddleLayers gauge = MiddleLayers::tag(sim.particles(), frame, layers);
-  // Ids are 0..n-1; the storage order is fixed once the simulation is built.
+  // Ids are 0..n-1 (sample() refreshes the map: storage order changes).
   const Particles& p = sim.particles();
   id_to_index_.assign(p.size(), 0);
   for (std::size_t i = 0; i < p.size(); ++i) id_to_index_[static_cast<std::size_t>(p.id[i])] = i;

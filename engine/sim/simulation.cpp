@@ -6,6 +6,7 @@
 
 #include "engine/core/errors.hpp"
 #include "engine/integrate/verlet.hpp"
+#include "engine/neighbor/particle_reorder.hpp"
 #include "engine/neighbor/spatial_sort.hpp"
 
 namespace triaxcal::engine {
@@ -30,74 +31,139 @@ Simulation::Simulation(Particles particles, const ContactCoefficients& particle_
     if (!std::isfinite(particles_.x[i]) || !std::isfinite(particles_.y[i]) || !std::isfinite(particles_.z[i]))
       throw InputError("particle " + std::to_string(i) + ": position is not finite");
   }
+  team_ = std::make_unique<ThreadTeam>(settings_.threads);
+  scratch_timers_.resize(static_cast<std::size_t>(settings_.threads));
   spatial_sort(particles_);
   refresh_forces();
 }
 
 void Simulation::refresh_forces() {
-  update_neighbors(true);
-  compute_pair_forces();
-  compute_wall_forces();
-  gather_forces();
+  update_neighbors(true, 0.0);
+  compute_forces(false);
+  sum_wall_loads();
 }
 
+// The step in two team jobs, with the serial work between and after them:
+//   job 1: half kick, drift, displacement since the last neighbour build;
+//   serial: walls move, neighbour lists rebuilt when needed;
+//   job 2: pair and wall contact forces | sync | each particle's forces
+//          summed in pair order, local damping, second half kick;
+//   serial: wall loads summed in contact order, servos.
+// Each loop writes only its own items' slots, so any team size gives the
+// same bits.
 void Simulation::step() {
+  double moved = 0.0;
   {
     ScopedStage t(timers_, Stage::first_half_kick);
-    first_half_kick();
+    moved = first_half_kick();
   }
   {
     ScopedStage t(timers_, Stage::neighbor_update);
-    update_neighbors(false);
+    update_neighbors(false, moved);
   }
-  {
-    ScopedStage t(timers_, Stage::pair_forces);
-    compute_pair_forces();
-  }
-  {
-    ScopedStage t(timers_, Stage::wall_forces);
-    compute_wall_forces();
-  }
-  {
-    ScopedStage t(timers_, Stage::gather_forces);
-    gather_forces();
-  }
-  {
-    ScopedStage t(timers_, Stage::second_half_kick);
-    second_half_kick();
-  }
+  compute_forces(true);
   {
     ScopedStage t(timers_, Stage::servo_control);
+    sum_wall_loads();
     servo_control();
   }
   time_ += settings_.time_step;
   ++steps_;
 }
 
-void Simulation::first_half_kick() {
-  verlet::kick(particles_, 0.5 * settings_.time_step, settings_.threads);
-  verlet::drift(particles_, settings_.time_step, settings_.threads);
-  for (auto& w : walls_) advance(w, settings_.time_step);
+double Simulation::first_half_kick() {
+  Particles& p = particles_;
+  const double h = 0.5 * settings_.time_step, dt = settings_.time_step;
+  const int members = team_->size();
+  member_displacement_.assign(static_cast<std::size_t>(members), 0.0);
+  team_->run([&](int m) {
+    const auto [begin, end] = block_of(p.size(), m, members);
+    verlet::kick(p, h, begin, end);
+    verlet::drift(p, dt, begin, end);
+    member_displacement_[static_cast<std::size_t>(m)] = neighbors_.max_squared_displacement(p, begin, end);
+  });
+  for (auto& w : walls_) advance(w, dt);
+  double worst = 0.0;
+  for (const double d2 : member_displacement_) {
+    if (std::isnan(d2)) return NAN;
+    worst = std::max(worst, d2);
+  }
+  return std::sqrt(worst);
 }
 
-void Simulation::update_neighbors(bool force_rebuild) {
+void Simulation::update_neighbors(bool force_rebuild, double moved_since_build) {
   const double half_skin = 0.5 * settings_.skin;
   double wall_travel = 0.0;
   for (const auto& w : walls_) wall_travel = std::max(wall_travel, w.travel_since_build);
-  const double moved = neighbors_.max_displacement(particles_, settings_.threads) + growth_since_build_;
+  const double moved = moved_since_build + growth_since_build_;
   // A NaN displacement fails the comparison below too: the rebuild then
   // finds the non-finite position and throws SimulationError.
   if (force_rebuild || !(moved < half_skin) || wall_travel > half_skin) {
+    // Flowing particles lose their spatial order; re-sorted just before the
+    // rebuild, the lists carry their histories over as after any step.
+    resort_if_drifted(particles_, neighbors_, wall_contacts_);
     neighbors_.build(particles_, settings_.skin, settings_.threads);
-    wall_contacts_.build(particles_, walls_, settings_.skin, settings_.threads);
+    wall_contacts_.build(particles_, walls_, settings_.skin, *team_);
+    index_wall_contacts_by_particle();
     growth_since_build_ = 0.0;
   }
 }
 
-void Simulation::compute_pair_forces() {
-  const Particles& p = particles_;
+void Simulation::index_wall_contacts_by_particle() {
+  // Entries are sorted by particle, then wall: offsets like a CSR row index.
+  const auto& entries = wall_contacts_.entries();
+  wall_entry_offset_.assign(particles_.size() + 1, 0);
+  for (const auto& e : entries) ++wall_entry_offset_[e.particle + 1];
+  for (std::size_t i = 0; i < particles_.size(); ++i) wall_entry_offset_[i + 1] += wall_entry_offset_[i];
+}
+
+void Simulation::compute_forces(bool second_half_kick) {
+  Particles& p = particles_;
   const std::size_t np = neighbors_.pair_count();
   pair_force_.resize(np);
+  const std::size_t ne = wall_contacts_.entries().size();
+  wall_force_.resize(ne);
+  wall_normal_force_.resize(ne);
+  wall_stiffness_.resize(ne);
+  wall_damping_.resize(ne);
+  // Pairs go to the kernel in chunks whose bounds do not depend on the team
+  // size (the kernel's vector and remainder lanes then see the same pairs).
+  constexpr std::size_t kChunk = 1024;
+  const std::size_t chunks = (np + kChunk - 1) / kChunk;
+  const int members = team_->size();
+  team_->run([&](int m) {
+    {
+      ScopedStage t(member_timers(m), Stage::pair_forces);
+      const auto [c0, c1] = block_of(chunks, m, members);
+      compute_pair_forces(c0 * kChunk, std::min(np, c1 * kChunk));
+    }
+    {
+      ScopedStage t(member_timers(m), Stage::wall_forces);
+      const auto [e0, e1] = block_of(ne, m, members);
+      compute_wall_forces(e0, e1);
+    }
+    {
+      ScopedStage t(member_timers(m), Stage::team_wait);
+      team_->sync();
+    }
+    const auto [begin, end] = block_of(p.size(), m, members);
+    {
+      ScopedStage t(member_timers(m), Stage::gather_forces);
+      gather_forces(begin, end);
+    }
+    if (second_half_kick) {
+      ScopedStage t(member_timers(m), Stage::second_half_kick);
+      verlet::kick(p, 0.5 * settings_.time_step, begin, end);
+    }
+  });
+}
+
+StageTimers& Simulation::member_timers(int member) {
+  return member == 0 ? timers_ : scratch_timers_[static_cast<std::size_t>(member)];
+}
+
+void Simulation::compute_pair_forces(std::size_t k0, std::size_t k1) {
+  const Particles& p = particles_;
   const PairKernelParticles view{p.x.data(),  p.y.data(),  p.z.data(),  p.vx.data(),
                                  p.vy.data(), p.vz.data(), p.wx.data(), p.wy.data(),
                                  p.wz.data(), p.radius.data(), p.inv_mass.data()};
@@ -105,31 +171,19 @@ void Simulation::compute_pair_forces() {
   const PairForceArrays out = pair_force_.arrays();
   const std::uint32_t* first = neighbors_.first().data();
   const std::uint32_t* second = neighbors_.partner().data();
-  const ContactCoefficients c = particle_contact_;
+  const ContactCoefficients& c = particle_contact_;
   const double dt = settings_.time_step;
-  // Pairs are independent (each owns its history and output slot), so any
-  // split over threads gives the same numbers.
+  // Pairs are independent (each owns its history and output slot).
   constexpr std::size_t kChunk = 1024;
-  const std::size_t chunks = (np + kChunk - 1) / kChunk;
-#pragma omp parallel for num_threads(settings_.threads) schedule(static)
-  for (std::size_t b = 0; b < chunks; ++b) {
-    const std::size_t k0 = b * kChunk, k1 = std::min(np, k0 + kChunk);
-    pair_kernel_dispatch(c, view, first, second, history, out, k0, k1, dt);
-  }
+  for (std::size_t a = k0; a < k1; a += kChunk)
+    pair_kernel_dispatch(c, view, first, second, history, out, a, std::min(k1, a + kChunk), dt);
 }
 
-void Simulation::compute_wall_forces() {
+void Simulation::compute_wall_forces(std::size_t e0, std::size_t e1) {
   const Particles& p = particles_;
   auto& entries = wall_contacts_.entries();
-  const std::size_t ne = entries.size();
-  wall_force_.resize(ne);
-  wall_normal_force_.resize(ne);
-  wall_stiffness_.resize(ne);
-  wall_damping_.resize(ne);
   const double dt = settings_.time_step;
-
-#pragma omp parallel for num_threads(settings_.threads) schedule(static)
-  for (std::size_t e = 0; e < ne; ++e) {
+  for (std::size_t e = e0; e < e1; ++e) {
     auto& entry = entries[e];
     const std::size_t i = entry.particle;
     const Wall& w = walls_[entry.wall];
@@ -161,20 +215,17 @@ void Simulation::compute_wall_forces() {
   }
 }
 
-void Simulation::gather_forces() {
+void Simulation::gather_forces(std::size_t begin, std::size_t end) {
   Particles& p = particles_;
   const auto& offset = neighbors_.offset();
   const auto& roff = neighbors_.reverse_offset();
   const auto& rpair = neighbors_.reverse_pair();
-  const std::size_t n = p.size();
   const Vec3 g = settings_.gravity;
-
-#pragma omp parallel for num_threads(settings_.threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+  const PairForceStore& pf = pair_force_;
+  for (std::size_t i = begin; i < end; ++i) {
     const double m = 1.0 / p.inv_mass[i];
     Vec3 f = m * g;
     Vec3 t;
-    const PairForceStore& pf = pair_force_;
     for (std::uint32_t k = offset[i]; k < offset[i + 1]; ++k) {
       f.x += pf.fx[k]; f.y += pf.fy[k]; f.z += pf.fz[k];
       t.x += pf.tix[k]; t.y += pf.tiy[k]; t.z += pf.tiz[k];
@@ -184,11 +235,21 @@ void Simulation::gather_forces() {
       f.x -= pf.fx[k]; f.y -= pf.fy[k]; f.z -= pf.fz[k];
       t.x += pf.tjx[k]; t.y += pf.tjy[k]; t.z += pf.tjz[k];
     }
+    // Then the particle's wall contacts, in wall order.
+    for (std::uint32_t e = wall_entry_offset_[i]; e < wall_entry_offset_[i + 1]; ++e) {
+      if (wall_stiffness_[e] == 0.0) continue;
+      const PairForce& wf = wall_force_[e];
+      f.x += wf.force.x; f.y += wf.force.y; f.z += wf.force.z;
+      t.x += wf.torque_i.x; t.y += wf.torque_i.y; t.z += wf.torque_i.z;
+    }
     p.fx[i] = f.x; p.fy[i] = f.y; p.fz[i] = f.z;
     p.tx[i] = t.x; p.ty[i] = t.y; p.tz[i] = t.z;
   }
+  if (settings_.local_damping > 0.0) verlet::local_damping(p, settings_.local_damping, begin, end);
+}
 
-  // Wall contacts: few, summed serially in list order (deterministic).
+void Simulation::sum_wall_loads() {
+  // Few contacts, summed serially in list order (deterministic).
   for (auto& w : walls_) {
     w.force = {};
     w.normal_force = 0.0;
@@ -199,23 +260,13 @@ void Simulation::gather_forces() {
   const auto& entries = wall_contacts_.entries();
   for (std::size_t e = 0; e < entries.size(); ++e) {
     if (wall_stiffness_[e] == 0.0) continue;
-    const std::size_t i = entries[e].particle;
-    const PairForce& wf = wall_force_[e];
-    p.fx[i] += wf.force.x; p.fy[i] += wf.force.y; p.fz[i] += wf.force.z;
-    p.tx[i] += wf.torque_i.x; p.ty[i] += wf.torque_i.y; p.tz[i] += wf.torque_i.z;
     Wall& w = walls_[entries[e].wall];
-    w.force -= wf.force;
+    w.force -= wall_force_[e].force;
     w.normal_force += wall_normal_force_[e];
     w.stiffness += wall_stiffness_[e];
     w.damping += wall_damping_[e];
     ++w.contacts;
   }
-
-  if (settings_.local_damping > 0.0) verlet::local_damping(p, settings_.local_damping, settings_.threads);
-}
-
-void Simulation::second_half_kick() {
-  verlet::kick(particles_, 0.5 * settings_.time_step, settings_.threads);
 }
 
 void Simulation::servo_control() {

@@ -8,11 +8,13 @@
 // result is bitwise identical for any thread count, not only a fixed one.
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "engine/contact/contact_law.hpp"
 #include "engine/core/particles.hpp"
 #include "engine/neighbor/neighbor_list.hpp"
+#include "engine/parallel/thread_team.hpp"
 #include "engine/sim/stage_timers.hpp"
 #include "engine/walls/servo.hpp"
 #include "engine/walls/wall.hpp"
@@ -23,7 +25,7 @@ namespace triaxcal::engine {
 struct SimulationSettings {
   double time_step = 0.0;      // [s]
   double skin = 0.0;           // Verlet skin [m]
-  int threads = 1;             // OpenMP threads in this run
+  int threads = 1;             // members of the run's thread team
   double local_damping = 0.0;  // YADE-style non-viscous damping coefficient
   Vec3 gravity;                // [m/s²]
   ServoSettings servo{0.1, 0.2, 0.02};
@@ -112,13 +114,21 @@ class Simulation {
     }
   };
 
-  void first_half_kick();
-  void update_neighbors(bool force_rebuild);
-  void compute_pair_forces();
-  void compute_wall_forces();
-  void gather_forces();
-  void second_half_kick();
+  // Half kick and drift; returns the largest displacement since the last
+  // neighbour build (NaN if a position is not finite).
+  double first_half_kick();
+  void update_neighbors(bool force_rebuild, double moved_since_build);
+  void index_wall_contacts_by_particle();
+  // Contact forces, then each particle's sum (and the second half kick).
+  void compute_forces(bool second_half_kick);
+  void compute_pair_forces(std::size_t first_pair, std::size_t end_pair);
+  void compute_wall_forces(std::size_t first_entry, std::size_t end_entry);
+  void gather_forces(std::size_t first_particle, std::size_t end_particle);
+  void sum_wall_loads();
   void servo_control();
+  // Member 0 (the calling thread) times the stages; the others' timers are
+  // discarded (StageTimers is not shared between threads).
+  StageTimers& member_timers(int member);
 
   Particles particles_;
   ContactCoefficients particle_contact_;
@@ -131,6 +141,11 @@ class Simulation {
   PairForceStore pair_force_;
   std::vector<PairForce> wall_force_;  // torque_j unused; normal force, kn and gn below
   std::vector<double> wall_normal_force_, wall_stiffness_, wall_damping_;
+
+  std::vector<std::uint32_t> wall_entry_offset_;  // particle i's wall contacts: [offset[i], offset[i+1])
+  std::unique_ptr<ThreadTeam> team_;              // settings_.threads members
+  std::vector<double> member_displacement_;       // per member, squared [m²]
+  std::vector<StageTimers> scratch_timers_;       // members 1.. (never read)
 
   double growth_since_build_ = 0.0;  // radius growth since the last rebuild [m]
   double time_ = 0.0;

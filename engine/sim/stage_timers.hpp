@@ -14,13 +14,14 @@ enum class Stage : int {
   wall_forces,       // contact law on every particle-wall pair
   gather_forces,     // sum contact forces per particle, body forces, damping
   second_half_kick,  // v += F/m dt/2
-  servo_control,     // wall velocities for the next step
+  servo_control,     // wall loads summed, wall velocities for the next step
+  team_wait,         // the calling thread waiting for the team between contact forces and their sums
   count
 };
 
 constexpr std::array<std::string_view, static_cast<int>(Stage::count)> kStageNames = {
-    "first_half_kick", "neighbor_update", "pair_forces", "wall_forces",
-    "gather_forces",   "second_half_kick", "servo_control"};
+    "first_half_kick", "neighbor_update", "pair_forces",   "wall_forces",
+    "gather_forces",   "second_half_kick", "servo_control", "team_wait"};
 
 class StageTimers {
  public:

@@ -2,28 +2,29 @@
 
 namespace triaxcal::engine {
 
-void WallContactList::build(const Particles& p, std::vector<Wall>& walls, double skin,
-                            int threads) {
+void WallContactList::build(const Particles& p, std::vector<Wall>& walls, double skin, ThreadTeam& team) {
   const std::size_t n = p.size();
   const std::size_t nw = walls.size();
   // Flag candidates in parallel (deterministic: one slot per particle-wall).
   std::vector<std::uint8_t> near(n * nw, 0);
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t w = 0; w < nw; ++w) {
-      const Vec3 c = p.position(i);
-      // A ring acts on centres inside its z band. Before the next rebuild a
-      // centre moves less than skin/2, and a band edge too (edges follow the
-      // platens, whose travel also triggers rebuilds): a skin of margin on
-      // each side keeps every particle that can enter the band.
-      if (const auto* cyl = std::get_if<CylinderGeometry>(&walls[w].geometry))
-        if (c.z < cyl->z_min - skin || c.z >= cyl->z_max + skin) {
-          near[i * nw + w] = 0;
-          continue;
-        }
-      const auto sp = surface_point(walls[w].geometry, c);
-      near[i * nw + w] = sp.distance - p.radius[i] < skin;
-    }
+  team.run([&](int member) {
+    const auto [begin, end] = block_of(n, member, team.size());
+    for (std::size_t i = begin; i < end; ++i)
+      for (std::size_t w = 0; w < nw; ++w) {
+        const Vec3 c = p.position(i);
+        // A ring acts on centres inside its z band. Before the next rebuild a
+        // centre moves less than skin/2, and a band edge too (edges follow the
+        // platens, whose travel also triggers rebuilds): a skin of margin on
+        // each side keeps every particle that can enter the band.
+        if (const auto* cyl = std::get_if<CylinderGeometry>(&walls[w].geometry))
+          if (c.z < cyl->z_min - skin || c.z >= cyl->z_max + skin) {
+            near[i * nw + w] = 0;
+            continue;
+          }
+        const auto sp = surface_point(walls[w].geometry, c);
+        near[i * nw + w] = sp.distance - p.radius[i] < skin;
+      }
+  });
 
   std::vector<WallContactEntry> fresh;
   std::size_t old = 0;

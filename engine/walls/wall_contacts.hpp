@@ -7,6 +7,7 @@
 
 #include "engine/contact/contact_law.hpp"
 #include "engine/core/particles.hpp"
+#include "engine/parallel/thread_team.hpp"
 #include "engine/walls/wall.hpp"
 
 namespace triaxcal::engine {
@@ -19,7 +20,14 @@ struct WallContactEntry {
 
 class WallContactList {
  public:
-  void build(const Particles& p, std::vector<Wall>& walls, double skin, int threads);
+  // The candidates are flagged on `team` (one slot per particle-wall pair,
+  // so any team size gives the same list).
+  void build(const Particles& p, std::vector<Wall>& walls, double skin, ThreadTeam& team);
+  // The same on a team of its own (for callers outside a simulation).
+  void build(const Particles& p, std::vector<Wall>& walls, double skin, int threads) {
+    ThreadTeam team(threads);
+    build(p, walls, skin, team);
+  }
   [[nodiscard]] std::vector<WallContactEntry>& entries() { return entries_; }
   [[nodiscard]] const std::vector<WallContactEntry>& entries() const { return entries_; }
 
