@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <fmt/core.h>
 
 #include "engine/contact/materials.hpp"
@@ -68,17 +69,26 @@ int main(int argc, char** argv) {
       }
     };
     advance(warmup);
+    // CPU time of the process besides wall time: with one thread it leaves
+    // out the time other jobs on a shared machine hold the core.
+    auto cpu_seconds = [] {
+      timespec ts{};
+      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+      return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+    };
     const auto builds0 = sim.neighbor_builds();
+    const double cpu0 = cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
     advance(steps);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu_secs = cpu_seconds() - cpu0;
 
     const double stress[3] = {cell.wall_stress(sim, BoxCell::kXMax), cell.wall_stress(sim, BoxCell::kYMax),
                               cell.wall_stress(sim, kTopPlaten)};
     const double ea = (h0 - cell.height(sim)) / h0;
     const std::size_t n = sim.particles().size();
-    fmt::print("particles={} rolling={} threads={} steps={} wall_s={:.3f}\n", n, rolling, threads,
-               steps, secs);
+    fmt::print("particles={} rolling={} threads={} steps={} wall_s={:.3f} cpu_s={:.3f}\n", n, rolling, threads,
+               steps, secs, cpu_secs);
     fmt::print("axial_strain={:.5f} sigma_x_kPa={:.2f} sigma_y_kPa={:.2f} sigma_z_kPa={:.2f} "
                "contacts={} pairs={} rebuilds={}\n",
                ea, stress[0] / 1e3, stress[1] / 1e3, stress[2] / 1e3, sim.contact_count(),
@@ -87,6 +97,7 @@ int main(int argc, char** argv) {
     for (int s = 0; s < static_cast<int>(Stage::count); ++s)
       fmt::print("stage {:<17} {:6.1f} %\n", kStageNames[static_cast<std::size_t>(s)],
                  100.0 * t.seconds(static_cast<Stage>(s)) / t.total());
+    fmt::print("particle_steps_per_cpu_s={:.4g}\n", static_cast<double>(n) * steps / cpu_secs);
     fmt::print("particle_steps_per_s={:.4g}\n", static_cast<double>(n) * steps / secs);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "triaxcal_bench_throughput: %s\n", e.what());
