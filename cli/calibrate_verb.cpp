@@ -60,7 +60,7 @@ void evaluate_point(const CalibrateArgs& a, const study::Design& design, const s
     if (!std::isfinite(values[i])) throw engine::InputError("--evaluate: no value for " + spec.free[i].key);
   std::vector<int> targets;
   for (std::size_t t = 0; t < spec.targets.size(); ++t) targets.push_back(static_cast<int>(t));
-  const auto e = evaluator.evaluate({values}, targets, design.seeds, "evaluate").front();
+  const auto e = evaluator.evaluate({values}, targets, design.seeds, "evaluate", study::calibration::Fidelity::high).front();
   std::vector<study::calibration::TestMisfit> fitted;
   nlohmann::json j;
   j["parameters"] = nlohmann::json::object();
@@ -186,7 +186,10 @@ void run(const CalibrateArgs& a) {
     for (const auto& n : rep.notes) fmt::print("  note: {}\n", n);
   }
   stop_if_interrupted(kInterruptedMessage);
-  if (result.best.empty()) throw ExitWith(kExitRunFailed, "no DEM run succeeded: no calibration");
+  if (result.best.empty())
+    throw ExitWith(kExitRunFailed, result.low_fidelity_runs > 0
+                                       ? "no DEM run on the design's specimens succeeded: no calibration"
+                                       : "no DEM run succeeded: no calibration");
 }
 
 }  // namespace

@@ -100,9 +100,15 @@ class Loop {
     r_.free = spec_.free;
     r_.notes = spec_.warnings;
     r_.notes.insert(r_.notes.end(), spec_.notes.begin(), spec_.notes.end());
-    const auto stored = ev_.stored(fitted_, seeds_);
+    const auto stored = ev_.stored(fitted_, seeds_, Fidelity::high);
     for (const auto& e : stored) add(e);
     log(fmt::format("{} stored point(s) fit this calibration", stored.size()));
+    if (multi_fidelity()) {
+      const auto small = ev_.stored(fitted_, seeds_, Fidelity::low);
+      for (const auto& e : small) add(e);
+      log(fmt::format("{} stored point(s) on the small specimens ({} particles) fit it too", small.size(),
+                      spec_.low_fidelity_particles));
+    }
     search();
     while (widen_bounds_at_answer()) search();
     finish();
@@ -114,14 +120,19 @@ class Loop {
     if (o_.log) o_.log(s);
   }
   bool cancelled() const { return o_.cancelled && o_.cancelled(); }
+  bool multi_fidelity() const { return spec_.low_fidelity_particles > 0 && spec_.mode == Mode::surrogate; }
+  // Where the space-filling points run: on the small specimens when the
+  // calibration has them (multi-fidelity), else on the design's.
+  Fidelity exploring() const { return multi_fidelity() ? Fidelity::low : Fidelity::high; }
   bool can_afford(int points) const { return r_.runs_used + points * per_point_ <= search_budget_; }
 
   // ---- The budget in particle-timesteps (estimated by the cost model) ----
   // The runs of `targets` at `values` at the design's seeds.
-  double steps_at(const std::vector<double>& values, const std::vector<int>& targets, std::size_t seeds) const {
+  double steps_at(const std::vector<double>& values, const std::vector<int>& targets, std::size_t seeds,
+                  Fidelity fidelity = Fidelity::high) const {
     if (!cost_) return 0.0;
     double s = 0.0;
-    for (int t : targets) s += cost_(values, t);
+    for (int t : targets) s += cost_(values, t, fidelity);
     return s * static_cast<double>(seeds);
   }
   // What the answer's replicates and held-out tests cost if `values` is the answer.
@@ -133,10 +144,11 @@ class Loop {
   // (key units) after `committed` of points already chosen, keeping back
   // the answer's runs at this point or at the best so far, whichever would
   // be the answer.
-  bool steps_allow(const std::vector<double>& values, double committed = 0.0) const {
+  bool steps_allow(const std::vector<double>& values, double committed = 0.0,
+                   Fidelity fidelity = Fidelity::high) const {
     if (!spec_.budget_particle_steps) return true;
     const double reserve = std::max(answer_steps(values), r_.best.empty() ? 0.0 : answer_steps(r_.best));
-    return r_.particle_steps_used + committed + steps_at(values, fitted_, seeds_.size()) + reserve <=
+    return r_.particle_steps_used + committed + steps_at(values, fitted_, seeds_.size(), fidelity) + reserve <=
            *spec_.budget_particle_steps;
   }
   std::string steps_budget_spent(const std::vector<double>& next) const {
@@ -150,21 +162,24 @@ class Loop {
   double spent_by(const Evaluation& e) const {
     if (!cost_ || e.runs.empty() || e.new_runs == 0) return 0.0;
     double s = 0.0;
-    for (const auto& run : e.runs) s += cost_(e.values, run.target);
+    for (const auto& run : e.runs) s += cost_(e.values, run.target, e.fidelity);
     return s * static_cast<double>(e.new_runs) / static_cast<double>(e.runs.size());
   }
-  void pay(const Evaluation& e) {
+  void pay(Evaluation& e) {
+    e.particle_steps = spent_by(e);
     r_.runs_used += e.new_runs;
-    r_.particle_steps_used += spent_by(e);
+    if (e.fidelity == Fidelity::low) r_.low_fidelity_runs += e.new_runs;
+    r_.particle_steps_used += e.particle_steps;
   }
   // Of the coded points, in order, those the particle-step budget pays for.
-  std::vector<std::vector<double>> affordable(std::vector<std::vector<double>> coded) const {
+  std::vector<std::vector<double>> affordable(std::vector<std::vector<double>> coded,
+                                              Fidelity fidelity = Fidelity::high) const {
     double committed = 0.0;
     std::size_t n = 0;
     for (; n < coded.size(); ++n) {
       const auto v = from_coded(spec_.free, coded[n]);
-      if (!steps_allow(v, committed)) break;
-      committed += steps_at(v, fitted_, seeds_.size());
+      if (!steps_allow(v, committed, fidelity)) break;
+      committed += steps_at(v, fitted_, seeds_.size(), fidelity);
     }
     coded.resize(n);
     return coded;
@@ -181,7 +196,9 @@ class Loop {
       if (!run.ok) ++r_.failed_runs;
     }
     if (e.origin == "stored") r_.runs_reused += static_cast<int>(e.runs.size());
-    if (std::isfinite(e.misfit) && (r_.best.empty() || e.misfit < r_.best_misfit)) {
+    // Only the design's own specimens give answers: a small specimen's
+    // misfit teaches the surrogate, and is not the answer's.
+    if (e.fidelity == Fidelity::high && std::isfinite(e.misfit) && (r_.best.empty() || e.misfit < r_.best_misfit)) {
       r_.best = e.values;
       r_.best_misfit = e.misfit;
       r_.best_runs = e.runs;
@@ -189,24 +206,42 @@ class Loop {
     r_.history.push_back(std::move(e));
   }
 
-  void evaluate(const std::vector<std::vector<double>>& coded, const std::string& origin) {
+  void evaluate(const std::vector<std::vector<double>>& coded, const std::string& origin,
+                Fidelity fidelity = Fidelity::high) {
     std::vector<std::vector<double>> values;
     for (const auto& c : coded) values.push_back(from_coded(spec_.free, c));
-    for (auto& e : ev_.evaluate(values, fitted_, seeds_, origin)) {
+    for (auto& e : ev_.evaluate(values, fitted_, seeds_, origin, fidelity)) {
       add(std::move(e));
       const auto& h = r_.history.back();
       std::string vals;
       for (std::size_t i = 0; i < spec_.free.size(); ++i)
         vals += fmt::format("{}{}={:.4g}", i ? " " : "", spec_.free[i].key, h.values[i]);
-      log(fmt::format("{:>4} runs  {:<13} {}  misfit {:.4f}  (best {:.4f})", r_.runs_used, origin, vals, h.misfit,
+      log(fmt::format("{:>4} runs  {:<13} {}  misfit {:.4f}{}  (best {:.4f})", r_.runs_used, origin, vals, h.misfit,
+                      fidelity == Fidelity::low ? fmt::format(" on {} particles", spec_.low_fidelity_particles) : "",
                       r_.best.empty() ? kNaN : r_.best_misfit));
     }
   }
 
-  std::vector<std::vector<double>> coded_points() const {
+  // The coded points evaluated so far; with high_only, those on the
+  // design's own specimens (the verified ones).
+  std::vector<std::vector<double>> coded_points(bool high_only = false) const {
     std::vector<std::vector<double>> pts;
-    for (const auto& e : r_.history) pts.push_back(to_coded(spec_.free, e.values));
+    for (const auto& e : r_.history)
+      if (!high_only || e.fidelity == Fidelity::high) pts.push_back(to_coded(spec_.free, e.values));
     return pts;
+  }
+
+  // The trust region's centre: the best verified point, else (before the
+  // first verification of a multi-fidelity search) the small specimens'
+  // best point, else nothing.
+  std::optional<std::vector<double>> anchor() const {
+    if (!r_.best.empty()) return r_.best;
+    const Evaluation* best = nullptr;
+    for (const auto& e : r_.history)
+      if (e.fidelity == Fidelity::low && std::isfinite(e.misfit) && (best == nullptr || e.misfit < best->misfit))
+        best = &e;
+    if (best == nullptr) return std::nullopt;
+    return best->values;
   }
 
   int ok_points() const {
@@ -229,15 +264,21 @@ class Loop {
       coded = affordable(std::move(coded));
       if (!coded.empty()) evaluate(coded, "given");
     }
-    // 1. Space-filling points where the stored ones are too few.
-    const int wanted = spec_.initial_samples > 0 ? spec_.initial_samples : 2 * (k_ + 1);
+    // 1. Space-filling points where the stored ones are too few: 2 (k + 1)
+    // on the design's specimens, enough for a linear fit with spares; twice
+    // as many on the small ones of a multi-fidelity search, enough for a
+    // full quadratic with spares for k <= 3, since they cost a fraction.
+    const int wanted = spec_.initial_samples > 0 ? spec_.initial_samples : (multi_fidelity() ? 4 : 2) * (k_ + 1);
     int missing = wanted - ok_points();
     if (missing > 0) {
-      missing = std::min(missing, (search_budget_ - r_.runs_used) / per_point_);
+      // On small specimens, at most half the points left: the other half
+      // verifies on the design's.
+      const int left = (search_budget_ - r_.runs_used) / per_point_;
+      missing = std::min(missing, multi_fidelity() ? left / 2 : left);
       auto lhs = latin_hypercube(std::max(missing, 1), k_, 0x5eed + static_cast<std::uint64_t>(k_));
       lhs.resize(static_cast<std::size_t>(std::max(missing, 0)));
-      lhs = affordable(std::move(lhs));
-      if (!lhs.empty()) evaluate(lhs, "space-filling");
+      lhs = affordable(std::move(lhs), exploring());
+      if (!lhs.empty()) evaluate(lhs, "space-filling", exploring());
     }
     // 2. Surrogate, optimise, verify, refit, in a trust region about the
     // best verified point (coded half-width `radius`): it grows when the
@@ -254,16 +295,17 @@ class Loop {
         r_.stop_reason = fmt::format("the budget of {} runs is spent", spec_.budget_runs);
         break;
       }
-      const auto best = to_coded(spec_.free, r_.best.empty() ? std::vector<double>(spec_.free.size(), 0.0) : r_.best);
-      if (r_.best.empty() || !sur.fit(r_.history, best, radius)) {
+      const auto centre = anchor();
+      const auto best = centre ? to_coded(spec_.free, *centre) : std::vector<double>(spec_.free.size(), 0.0);
+      if (!centre || !sur.fit(r_.history, best, radius)) {
         log("too few successful points for a surrogate: one more space-filling point");
         std::vector<std::vector<double>> cand = latin_hypercube(64, k_, rng());
         const auto next = farthest(cand, coded_points());
-        if (!steps_allow(from_coded(spec_.free, next))) {
+        if (!steps_allow(from_coded(spec_.free, next), 0.0, exploring())) {
           stop_for_steps(next);
           break;
         }
-        evaluate({next}, "space-filling");
+        evaluate({next}, "space-filling", exploring());
         continue;
       }
       r_.surrogate = sur.description();
@@ -278,7 +320,9 @@ class Loop {
       if (!m.note.empty()) r_.notes.push_back("NLopt: " + m.note);
       std::vector<double> candidate = m.x;
       std::string origin = "surrogate";
-      const auto taken = coded_points();
+      // Verified already means verified on the design's specimens: a small
+      // specimen's point at the candidate is no verification.
+      const auto taken = coded_points(true);
       double nearest = std::numeric_limits<double>::infinity();
       for (const auto& t : taken) nearest = std::min(nearest, coded_distance(candidate, t));
       if (nearest < 0.1 * radius) {
@@ -302,7 +346,10 @@ class Loop {
         stop_for_steps(candidate);
         break;
       }
-      const double before = r_.best_misfit;
+      // Before the first verification (multi-fidelity) nothing was verified
+      // to improve on: the first sets the best, and the trust region stays.
+      const bool first_verification = r_.best.empty();
+      const double before = first_verification ? kNaN : r_.best_misfit;
       const double predicted = sur.misfit(candidate);
       const double predicted_at_best = sur.misfit(best);
       evaluate({candidate}, origin);
@@ -310,6 +357,7 @@ class Loop {
       log(fmt::format("      surrogate predicted {:.4f}, DEM gave {:.4f}; trust radius {:.3f}", predicted, got, radius));
       const double promised = predicted_at_best - predicted;
       const double achieved = before - got;
+      if (first_verification) continue;
       if (origin == "surrogate") {
         if (std::isfinite(got) && promised > 0.0 && achieved >= 0.5 * promised && got < before)
           radius = std::min(1.0, 2.0 * radius);
@@ -406,7 +454,13 @@ class Loop {
 
   void finish() {
     if (r_.best.empty()) {
-      r_.notes.push_back("no point was evaluated successfully: no answer");
+      const auto small = std::count_if(r_.history.begin(), r_.history.end(), [](const Evaluation& e) {
+        return e.fidelity == Fidelity::low && std::isfinite(e.misfit);
+      });
+      r_.notes.push_back(small > 0 ? fmt::format("no point was verified on the design's specimens ({} on the small "
+                                                 "ones only): no answer",
+                                                 small)
+                                   : std::string("no point was evaluated successfully: no answer"));
       if (r_.stop_reason.empty()) r_.stop_reason = "no successful run";
       return;
     }
@@ -418,7 +472,7 @@ class Loop {
             budget_steps) {
       std::vector<std::uint64_t> rep;
       for (int i = 0; i < spec_.replicate_seeds; ++i) rep.push_back(seeds_.back() + 1000 + static_cast<std::uint64_t>(i));
-      auto evs = ev_.evaluate({r_.best}, fitted_, rep, "replicate");
+      auto evs = ev_.evaluate({r_.best}, fitted_, rep, "replicate", Fidelity::high);
       if (!evs.empty()) {
         auto& e = evs.front();
         pay(e);
@@ -442,7 +496,7 @@ class Loop {
     // Held-out tests at the answer.
     if (!holdout_.empty() && !cancelled() && r_.runs_used + holdout_cost_ <= spec_.budget_runs &&
         r_.particle_steps_used + steps_at(r_.best, holdout_, seeds_.size()) <= budget_steps) {
-      auto evs = ev_.evaluate({r_.best}, holdout_, seeds_, "held-out");
+      auto evs = ev_.evaluate({r_.best}, holdout_, seeds_, "held-out", Fidelity::high);
       if (!evs.empty()) {
         auto& e = evs.front();
         pay(e);
@@ -501,7 +555,7 @@ class Loop {
     // nearest the best (a difference the evidence cannot resolve either).
     std::vector<std::pair<double, double>> near;  // (distance, error)
     for (const auto& e : r_.history)
-      if (std::isfinite(e.misfit)) {
+      if (e.fidelity == Fidelity::high && std::isfinite(e.misfit)) {
         const auto x = to_coded(spec_.free, e.values);
         near.push_back({coded_distance(x, best), sur.misfit(x) - e.misfit});
       }

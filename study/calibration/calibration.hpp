@@ -32,6 +32,7 @@
 //   # porosity_mapping = "auto"                # auto | direct | relative_density (below)
 //   # porosity_tolerance = 0.003               # |n at shear - n mapped| a mapped test's runs reach
 //   # replicate_seeds = 1                      # extra seeds run at the answer (replicate scatter)
+//   # low_fidelity_particles = 0               # > 0: explore on specimens of this many particles (below)
 //   # set = { "material.rolling_model" = "epsd2" }   # settings applied to every run (diagnosis uses it)
 //
 // Porosity (porosity_mapping.hpp, docs/calibration.md "Porosity from the
@@ -56,6 +57,14 @@
 // stops before a point either budget cannot pay for, the replicates and
 // held-out tests at the answer paid for first.
 //
+// Multi-fidelity (low_fidelity_particles > 0): the space-filling points run
+// on specimens of that many particles (the same shape, size and grading,
+// so larger spheres: cheaper runs, noisier curves), the surrogate's
+// candidates and the answer on the design's own. The surrogate knows each
+// point's fidelity (surrogate.hpp: an indicator term, and its interactions
+// with the linear terms once the large specimens allow them) and predicts
+// the large specimens' curves; only points verified on them are answers.
+//
 // Bounds: a free parameter's bounds may reach its physical range
 // (engine/params/parameter_table.hpp); bounds beyond it are warned of. An
 // answer on a bound (study/analysis/bounds.hpp) is listed in `on_bound`;
@@ -76,6 +85,10 @@ namespace triaxcal::study::calibration {
 
 enum class Objective { curves, responses, both };
 enum class Mode { surrogate, direct };
+// The specimen a point runs on: the design's own (high) or the smaller one
+// of calibration.low_fidelity_particles (low).
+enum class Fidelity { high, low };
+std::string to_string(Fidelity f);
 std::string to_string(Objective o);
 std::string to_string(Mode m);
 
@@ -152,6 +165,7 @@ struct CalibrationSpec {
   int patience = 4;
   int grid_points = 40;
   int replicate_seeds = 1;
+  int low_fidelity_particles = 0;  // > 0: multi-fidelity, the space-filling points on this many particles
   std::map<std::string, double> set_values;        // numeric settings for every run
   std::map<std::string, std::string> set_choices;  // choice settings for every run
   std::string recordings_dir;                      // resolved folder ("" with targets)
@@ -178,9 +192,11 @@ CalibrationSpec read_calibration_spec(const Design& design);
 
 // The complete inputs of one DEM run: the base spec with the settings, the
 // free values (key units, in spec.free order), the target's pressure,
-// porosity, specimen shape and size and measurement, and the seed.
+// porosity, specimen shape and size and measurement, and the seed; at low
+// fidelity, spec.low_fidelity_particles particles.
 engine::TriaxialSpec spec_for(const Design& design, const CalibrationSpec& spec, const Target& target,
-                              const std::vector<double>& values, std::uint64_t seed);
+                              const std::vector<double>& values, std::uint64_t seed,
+                              Fidelity fidelity = Fidelity::high);
 
 // Coded coordinates in [-1, 1] (log space for log_scale parameters).
 std::vector<double> to_coded(const std::vector<FreeParameter>& free, const std::vector<double>& values);
@@ -240,6 +256,8 @@ struct Evaluation {
   double misfit = 0.0;            // overall over fitted targets; NaN when a run failed
   std::string origin;             // "stored", "space-filling", "surrogate", "exploration", "direct", "replicate"
   int new_runs = 0;               // DEM runs this evaluation cost (0 when all were stored)
+  Fidelity fidelity = Fidelity::high;  // low: explored on the small specimens, never an answer
+  double particle_steps = 0.0;    // of the new runs, as the cost model estimates them (0 without one)
 };
 
 // Runs (or finds stored) DEM tests. The calibration asks for a batch of
@@ -247,12 +265,14 @@ struct Evaluation {
 class Evaluator {
  public:
   virtual ~Evaluator() = default;
-  // For each point, the runs of the given targets at the given seeds.
+  // For each point, the runs of the given targets at the given seeds, on
+  // the specimens of the given fidelity.
   virtual std::vector<Evaluation> evaluate(const std::vector<std::vector<double>>& points,
                                            const std::vector<int>& targets, const std::vector<std::uint64_t>& seeds,
-                                           const std::string& origin) = 0;
-  // Points already stored that fit the design (no DEM cost).
-  virtual std::vector<Evaluation> stored(const std::vector<int>& targets, const std::vector<std::uint64_t>& seeds) = 0;
+                                           const std::string& origin, Fidelity fidelity) = 0;
+  // Points already stored that fit the design at that fidelity (no DEM cost).
+  virtual std::vector<Evaluation> stored(const std::vector<int>& targets, const std::vector<std::uint64_t>& seeds,
+                                         Fidelity fidelity) = 0;
 };
 
 // The valley of near-equivalent parameter sets: surrogate points whose
@@ -276,6 +296,7 @@ struct CalibrationResult {
   std::vector<TestRun> best_runs;           // the verification runs at best (fitted and held out)
   std::vector<Evaluation> history;          // every evaluation, in order
   int runs_used = 0;                        // new DEM runs
+  int low_fidelity_runs = 0;                // of them, on the small specimens (multi-fidelity)
   double particle_steps_used = 0.0;         // of the new runs, as the cost model estimates them (0 without one)
   int runs_reused = 0;                      // stored runs used
   int failed_runs = 0;
@@ -292,9 +313,9 @@ struct CalibrationResult {
 };
 
 // The particle-timesteps one run of spec.targets[target] costs at the free
-// values (key units, spec.free order): the cost model's estimate
-// (calibration_plan.hpp builds it from a design).
-using RunParticleSteps = std::function<double(const std::vector<double>& values, int target)>;
+// values (key units, spec.free order) on the specimens of a fidelity: the
+// cost model's estimate (run_cost.hpp builds it from a design).
+using RunParticleSteps = std::function<double(const std::vector<double>& values, int target, Fidelity fidelity)>;
 
 struct CalibrateOptions {
   std::function<bool()> cancelled;

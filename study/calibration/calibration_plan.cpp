@@ -106,11 +106,19 @@ CalibrationPlan plan_runs(const Design& design, const CalibrationSpec& spec, con
   const int replicate_runs = spec.replicate_seeds * static_cast<int>(fitted.size());
   int replicate_packings = plan.packing_follows_free ? 0 : spec.replicate_seeds * static_cast<int>(fitted_packings.size());
   std::set<std::string> prepared;
+  // Multi-fidelity: the space-filling points (calibrate.cpp: initial_samples,
+  // else 4 (k + 1)) run first, on the small specimens.
+  if (spec.low_fidelity_particles > 0 && spec.mode == Mode::surrogate) {
+    const int points = spec.initial_samples > 0 ? spec.initial_samples : 4 * (static_cast<int>(spec.free.size()) + 1);
+    const int left = std::max(0, plan.budget_runs - replicate_runs) / plan.runs_per_point;
+    plan.low_fidelity_runs = std::min(points, left / 2) * plan.runs_per_point;  // half the points left at most
+  }
   for (int r = 0; r < plan.budget_runs; ++r) {
     // Point by point: every fitted test, each at every seed.
     const auto in_point = static_cast<std::size_t>(r % plan.runs_per_point);
     const Target& target = spec.targets[static_cast<std::size_t>(fitted[in_point / seeds.size()])];
-    const auto s = spec_for(design, spec, target, plan.centre, seeds[in_point % seeds.size()]);
+    const Fidelity fidelity = r < plan.low_fidelity_runs ? Fidelity::low : Fidelity::high;
+    const auto s = spec_for(design, spec, target, plan.centre, seeds[in_point % seeds.size()], fidelity);
     bool grows = plan.packing_follows_free;
     if (!grows && r >= plan.budget_runs - replicate_runs) {
       grows = replicate_packings > 0;
@@ -286,6 +294,11 @@ std::string calibration_plan_text(const Design& design, const CalibrationSpec& s
   std::optional<EngineThroughput> figures;
   if (throughput) figures = throughput->throughput.figures;
   out += "  per run:\n" + run_cost_lines(plan.runs, figures, "    ");
+  if (plan.low_fidelity_runs > 0)
+    out += fmt::format("  multi-fidelity: the first {} runs ({} space-filling points) on specimens of {} particles "
+                       "(calibration.low_fidelity_particles), the rest on the design's {}\n",
+                       plan.low_fidelity_runs, plan.low_fidelity_runs / std::max(1, plan.runs_per_point),
+                       spec.low_fidelity_particles, design.base.particle_count);
   out += fmt::format("  one run over the corners of the free bounds: {:.3g} to {:.3g} particle-timesteps\n",
                      plan.run_particle_steps_min, plan.run_particle_steps_max);
   for (const auto& c : plan.bound_costs) out += bound_cost_text(c, "  ");

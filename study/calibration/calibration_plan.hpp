@@ -48,6 +48,7 @@ struct CalibrationPlan {
   // The budget's runs: the fitted tests in turn at the centre; a run grows
   // its packing unless the database holds it or an earlier run prepared it.
   std::vector<RunCost> runs;
+  int low_fidelity_runs = 0;  // of them, the first on the small specimens (multi-fidelity)
   int packings_prepared = 0;
   bool packing_follows_free = false;  // a free parameter changes the prepared specimen
   // One run with its growth, over the corners of the free bounds (the

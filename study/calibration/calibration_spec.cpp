@@ -41,6 +41,7 @@ std::string to_string(Objective o) {
 }
 
 std::string to_string(Mode m) { return m == Mode::direct ? "direct" : "surrogate"; }
+std::string to_string(Fidelity f) { return f == Fidelity::low ? "low" : "high"; }
 
 namespace {
 
@@ -49,7 +50,8 @@ constexpr std::array kKeys{"recordings",      "targets",      "free",         "o
                            "holdout_kPa",     "mode",         "weights",
                            "responses",       "initial_samples", "tolerance", "patience",
                            "grid_points",     "void_ratio_limits", "sphere_porosity_limits",
-                           "porosity_mapping", "porosity_tolerance", "replicate_seeds", "set"};
+                           "porosity_mapping", "porosity_tolerance", "replicate_seeds", "set",
+                           "low_fidelity_particles"};
 
 // Responses a target may name: the names of named_values().
 std::vector<std::string> response_names() {
@@ -106,6 +108,7 @@ class CalibrationReader {
                                           "{} seeds)",
                                           s.budget_runs, per_point, fitted, d_.seeds.size()));
     if (s.budget_particle_steps) check_particle_budget(t, s);
+    if (s.low_fidelity_particles > 0) check_low_fidelity(t, s);
     return s;
   }
 
@@ -150,12 +153,28 @@ class CalibrationReader {
     const auto centre = from_coded(s.free, std::vector<double>(s.free.size(), 0.0));
     double point = 0.0;
     for (std::size_t i = 0; i < s.targets.size(); ++i)
-      if (!s.targets[i].held_out) point += cost(centre, static_cast<int>(i)) * static_cast<double>(d_.seeds.size());
+      if (!s.targets[i].held_out) point += cost(centre, static_cast<int>(i), Fidelity::high) * static_cast<double>(d_.seeds.size());
     if (*s.budget_particle_steps < point)
       where_.fail(t.get("budget_particle_steps")->source(),
                   fmt::format("calibration.budget_particle_steps = {:.4g} is less than one point's {:.4g} "
                               "particle-timesteps at the centre of the free bounds (every fitted test at every seed)",
                               *s.budget_particle_steps, point));
+  }
+
+  // Multi-fidelity explores on smaller specimens than the design's, with a
+  // surrogate to carry what it learns to the large ones (direct mode has
+  // none), and the particle count must not itself be searched.
+  void check_low_fidelity(const toml::table& t, const CalibrationSpec& s) const {
+    const toml::node& n = *t.get("low_fidelity_particles");
+    if (s.low_fidelity_particles >= d_.base.particle_count)
+      where_.fail(n.source(), fmt::format("calibration.low_fidelity_particles = {} must be fewer than the design's "
+                                          "specimen.particle_count = {} (the small specimens explore, the design's verify)",
+                                          s.low_fidelity_particles, d_.base.particle_count));
+    if (s.mode == Mode::direct)
+      where_.fail(n.source(), "calibration.low_fidelity_particles needs mode = \"surrogate\": the direct mode has no "
+                              "surrogate to carry the small specimens' runs to the large ones");
+    if (std::any_of(s.free.begin(), s.free.end(), [](const FreeParameter& f) { return f.key == "specimen.particle_count"; }))
+      where_.fail(n.source(), "calibration.low_fidelity_particles cannot be used with specimen.particle_count free");
   }
 
   void read_options(const toml::table& t, CalibrationSpec& s) const {
@@ -194,6 +213,8 @@ class CalibrationReader {
     if (const auto* n = get(t, "patience")) s.patience = integer(*n, "patience", 1, 1000);
     if (const auto* n = get(t, "grid_points")) s.grid_points = integer(*n, "grid_points", 5, 10000);
     if (const auto* n = get(t, "replicate_seeds")) s.replicate_seeds = integer(*n, "replicate_seeds", 0, 100);
+    if (const auto* n = get(t, "low_fidelity_particles"))
+      s.low_fidelity_particles = integer(*n, "low_fidelity_particles", 10, 10000000);
     if (const auto* n = get(t, "tolerance")) {
       s.tolerance = number(*n, "tolerance", "a number");
       if (!(s.tolerance >= 0.0 && s.tolerance < 1.0))
@@ -442,10 +463,11 @@ class CalibrationReader {
 CalibrationSpec read_calibration_spec(const Design& design) { return CalibrationReader(design).read(); }
 
 engine::TriaxialSpec spec_for(const Design& design, const CalibrationSpec& spec, const Target& target,
-                              const std::vector<double>& values, std::uint64_t seed) {
+                              const std::vector<double>& values, std::uint64_t seed, Fidelity fidelity) {
   engine::TriaxialSpec s = design.base;
   for (const auto& [key, choice] : spec.set_choices) engine::set_choice(s, key, choice);
   for (const auto& [key, value] : spec.set_values) engine::set_parameter(s, key, value);
+  if (fidelity == Fidelity::low && spec.low_fidelity_particles > 0) s.particle_count = spec.low_fidelity_particles;
   s.porosity = target.porosity;
   if (target.porosity_tolerance) s.porosity_tolerance = *target.porosity_tolerance;
   // The specimen follows the recording's header where it gives shape and size.

@@ -47,18 +47,19 @@ TestRun DbEvaluator::load(int target, std::uint64_t seed, const std::string& key
 
 std::vector<Evaluation> DbEvaluator::evaluate(const std::vector<std::vector<double>>& points,
                                               const std::vector<int>& targets, const std::vector<std::uint64_t>& seeds,
-                                              const std::string& origin) {
+                                              const std::string& origin, Fidelity fidelity) {
   std::vector<RunSpec> runs;
   std::vector<Evaluation> out(points.size());
   std::set<std::string> done_before;
   for (std::size_t p = 0; p < points.size(); ++p) {
     out[p].values = points[p];
     out[p].origin = origin;
+    out[p].fidelity = fidelity;
     const int point = next_point_++;
     for (int t : targets)
       for (auto seed : seeds) {
         RunSpec r;
-        r.spec = spec_for(design_, spec_, spec_.targets[static_cast<std::size_t>(t)], points[p], seed);
+        r.spec = spec_for(design_, spec_, spec_.targets[static_cast<std::size_t>(t)], points[p], seed, fidelity);
         r.key = run_key(r.spec);
         r.point = point;
         for (std::size_t i = 0; i < spec_.free.size(); ++i) r.values[spec_.free[i].key] = points[p][i];
@@ -82,7 +83,8 @@ std::vector<Evaluation> DbEvaluator::evaluate(const std::vector<std::vector<doub
   return out;
 }
 
-std::vector<Evaluation> DbEvaluator::stored(const std::vector<int>& targets, const std::vector<std::uint64_t>& seeds) {
+std::vector<Evaluation> DbEvaluator::stored(const std::vector<int>& targets, const std::vector<std::uint64_t>& seeds,
+                                            Fidelity fidelity) {
   // Candidate runs: done runs at one of the targets' pressures and seeds.
   const auto rows = db_.query("SELECT key, spec_text FROM runs WHERE status = 'done'");
   std::set<std::string> done;
@@ -113,7 +115,7 @@ std::vector<Evaluation> DbEvaluator::stored(const std::vector<int>& targets, con
     for (int t : targets)
       for (auto seed : seeds) {
         RunSpec r;
-        r.spec = spec_for(design_, spec_, spec_.targets[static_cast<std::size_t>(t)], v, seed);
+        r.spec = spec_for(design_, spec_, spec_.targets[static_cast<std::size_t>(t)], v, seed, fidelity);
         r.key = run_key(r.spec);
         r.point = next_point_;
         for (std::size_t i = 0; i < spec_.free.size(); ++i) r.values[spec_.free[i].key] = v[i];
@@ -129,6 +131,7 @@ std::vector<Evaluation> DbEvaluator::stored(const std::vector<int>& targets, con
     Evaluation e;
     e.values = v;
     e.origin = "stored";
+    e.fidelity = fidelity;
     for (const auto& [t, sk] : keys) e.runs.push_back(load(t, sk.first, sk.second));
     out.push_back(std::move(e));
   }

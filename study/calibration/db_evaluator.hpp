@@ -19,10 +19,13 @@ class DbEvaluator final : public Evaluator {
               RunnerOptions options, std::string study);
 
   std::vector<Evaluation> evaluate(const std::vector<std::vector<double>>& points, const std::vector<int>& targets,
-                                   const std::vector<std::uint64_t>& seeds, const std::string& origin) override;
+                                   const std::vector<std::uint64_t>& seeds, const std::string& origin,
+                                   Fidelity fidelity) override;
   // Done runs of any study whose inputs are this calibration's at some free
-  // values, grouped into points that have every requested test and seed.
-  std::vector<Evaluation> stored(const std::vector<int>& targets, const std::vector<std::uint64_t>& seeds) override;
+  // values and the fidelity's specimens, grouped into points that have
+  // every requested test and seed.
+  std::vector<Evaluation> stored(const std::vector<int>& targets, const std::vector<std::uint64_t>& seeds,
+                                 Fidelity fidelity) override;
 
   // The run of one test, from the database (ok = false with the stored
   // error when it is not done).

@@ -166,6 +166,11 @@ std::string result_json(const CalibrationSpec& spec, const CalibrationResult& r)
   j["budget_runs"] = spec.budget_runs;
   j["budget_particle_steps"] = spec.budget_particle_steps ? json(*spec.budget_particle_steps) : json(nullptr);
   j["particle_steps_used"] = r.particle_steps_used;  // estimated by the cost model
+  // Multi-fidelity: the small specimens explored, the design's verified.
+  j["fidelity"] = {{"low_fidelity_particles", spec.low_fidelity_particles > 0 ? json(spec.low_fidelity_particles)
+                                                                              : json(nullptr)},
+                   {"low_fidelity_runs", r.low_fidelity_runs},
+                   {"high_fidelity_runs", r.runs_used - r.low_fidelity_runs}};
   j["budget_exhausted"] = r.budget_exhausted;
   j["converged"] = r.converged;
   j["stop_reason"] = r.stop_reason;
@@ -210,12 +215,15 @@ std::string result_json(const CalibrationSpec& spec, const CalibrationResult& r)
                       {"seed", run.seed},
                       {"key", run.key},
                       {"ok", run.ok},
+                      {"particles", run.particles},
                       {"error", run.error},
                       {"misfit", number_or_null(run.misfit.total)}});
     hist.push_back({{"values", e.values},
                     {"misfit", number_or_null(e.misfit)},
                     {"origin", e.origin},
                     {"new_runs", e.new_runs},
+                    {"fidelity", to_string(e.fidelity)},
+                    {"particle_steps", e.particle_steps},
                     {"runs", runs}});
   }
   j["history"] = hist;

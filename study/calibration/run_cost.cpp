@@ -24,9 +24,10 @@ RunParticleSteps run_particle_steps_model(const Design& design, const Calibratio
   const auto centre = from_coded(own->free, std::vector<double>(own->free.size(), 0.0));
   std::vector<bool> grows;
   for (const auto& target : own->targets) grows.push_back(packing_follows_free(design, *own, target, centre, seed));
-  return [&design, own, seed, grows](const std::vector<double>& values, int target) {
+  return [&design, own, seed, grows](const std::vector<double>& values, int target, Fidelity fidelity) {
     const auto t = static_cast<std::size_t>(target);
-    return estimate_run_cost(spec_for(design, *own, own->targets.at(t), values, seed), grows.at(t)).particle_steps();
+    return estimate_run_cost(spec_for(design, *own, own->targets.at(t), values, seed, fidelity), grows.at(t))
+        .particle_steps();
   };
 }
 

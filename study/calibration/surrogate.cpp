@@ -34,6 +34,9 @@ bool CurveSurrogate::fit(const std::vector<Evaluation>& evaluations, const std::
   // The evaluations with every fitted target done, averaged over seeds.
   std::vector<std::vector<double>> xs;
   std::vector<std::vector<std::vector<double>>> ys;  // [point][target] features
+  std::vector<bool> low;                              // [point] on the small specimens
+  double particles_low = 0.0, particles_high = 0.0;   // summed over the runs that know them
+  int runs_low = 0, runs_high = 0;
   for (const auto& e : evaluations) {
     std::vector<std::vector<double>> per_target;
     bool ok = true;
@@ -59,21 +62,48 @@ bool CurveSurrogate::fit(const std::vector<Evaluation>& evaluations, const std::
     if (!ok) continue;
     xs.push_back(to_coded(spec_.free, e.values));
     ys.push_back(std::move(per_target));
+    low.push_back(e.fidelity == Fidelity::low);
+    for (const auto& r : e.runs)
+      if (r.particles > 0) {
+        (low.back() ? particles_low : particles_high) += static_cast<double>(r.particles);
+        ++(low.back() ? runs_low : runs_high);
+      }
   }
   points_ = static_cast<int>(xs.size());
+  low_points_ = static_cast<int>(std::count(low.begin(), low.end(), true));
   if (points_ < k + 2) return false;
+
+  // Multi-fidelity: the features of a small-specimen point are the large
+  // specimens' plus a difference, modelled by a fidelity indicator (a
+  // constant shift of every feature) and, once the large specimens have
+  // enough points to fix them, its products with the linear terms (a shift
+  // that varies across the box). The prediction is the large specimens'
+  // (indicator 0). Without a large-specimen point the difference cannot be
+  // told from the surface itself, and the small specimens' surface stands
+  // for both.
+  const int high_points = points_ - low_points_;
+  fidelity_terms_ = low_points_ == 0 || high_points == 0 ? 0 : high_points >= k + 3 ? 1 + k : 1;
 
   // As many terms as the points support with a few degrees of freedom to
   // spare for the noise: full quadratic, then squares without
   // interactions, then linear.
   using analysis::ModelOrder;
   const int full = static_cast<int>(analysis::model_terms(k, ModelOrder::quadratic).size());
-  order_ = points_ >= full + 3          ? ModelOrder::quadratic
-           : points_ >= 1 + 2 * k + 2 ? ModelOrder::linear_squares
-                                      : ModelOrder::linear;
+  const int for_surface = points_ - fidelity_terms_;
+  order_ = for_surface >= full + 3          ? ModelOrder::quadratic
+           : for_surface >= 1 + 2 * k + 2 ? ModelOrder::linear_squares
+                                          : ModelOrder::linear;
   terms_ = analysis::model_terms(k, order_);
 
-  const Eigen::Index n = points_, p = static_cast<Eigen::Index>(terms_.size());
+  // A small specimen's curves scatter more from packing to packing: a
+  // packing average over N grains has a variance ~ 1/N, so its points weigh
+  // N_small / N_large (1 where the runs do not say their particle count).
+  const double low_weight = runs_low > 0 && runs_high > 0 && particles_high > 0.0
+                                ? std::min(1.0, (particles_low / runs_low) / (particles_high / runs_high))
+                                : 1.0;
+
+  const Eigen::Index n = points_, p_surface = static_cast<Eigen::Index>(terms_.size());
+  const Eigen::Index p = p_surface + fidelity_terms_;
   Eigen::MatrixXd coded(n, k);
   analysis::LeastSquaresOptions options;
   options.weights = Eigen::VectorXd::Ones(n);
@@ -86,13 +116,21 @@ bool CurveSurrogate::fit(const std::vector<Evaluation>& evaluations, const std::
       const double r = std::max(radius, 0.25);
       options.weights(i) = 1.0 / (1.0 + d2 / (r * r));
     }
+    if (low[static_cast<std::size_t>(i)]) options.weights(i) *= low_weight;
   }
   // A small ridge on the non-constant terms keeps nearly collinear points
   // (a local search clustering its verifications) from blowing up the fit.
   options.ridge = Eigen::VectorXd::Constant(p, 1e-8);
-  for (Eigen::Index t = 0; t < p; ++t)
+  for (Eigen::Index t = 0; t < p_surface; ++t)
     if (terms_[static_cast<std::size_t>(t)].kind == analysis::TermKind::intercept) options.ridge(t) = 0.0;
-  const analysis::LeastSquares solver(analysis::model_matrix(terms_, coded), options);
+  Eigen::MatrixXd model(n, p);
+  model.leftCols(p_surface) = analysis::model_matrix(terms_, coded);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double indicator = low[static_cast<std::size_t>(i)] ? 1.0 : 0.0;
+    if (fidelity_terms_ > 0) model(i, p_surface) = indicator;
+    for (int j = 0; j + 1 < fidelity_terms_; ++j) model(i, p_surface + 1 + j) = indicator * coded(i, j);
+  }
+  const analysis::LeastSquares solver(model, options);
 
   coefficients_.clear();
   usable_.clear();
@@ -118,7 +156,8 @@ double CurveSurrogate::misfit(const std::vector<double>& coded) const {
   std::vector<TestMisfit> tests;
   for (std::size_t ti = 0; ti < targets_.size(); ++ti) {
     const Target& target = spec_.targets[static_cast<std::size_t>(targets_[ti])];
-    const Eigen::RowVectorXd f = b * coefficients_[ti];
+    // The large specimens' prediction: the fidelity terms are zero there.
+    const Eigen::RowVectorXd f = b * coefficients_[ti].topRows(b.size());
     const std::size_t g = grids_[ti].size();
     engine::TestCurve c;
     c.confining_pressure_kPa = target.confining_pressure_kPa;
@@ -139,11 +178,19 @@ std::string CurveSurrogate::description() const {
   const std::string form = order_ == analysis::ModelOrder::quadratic        ? "quadratic with interactions"
                            : order_ == analysis::ModelOrder::linear_squares ? "quadratic without interactions"
                                                                             : "linear";
+  const std::string fidelity =
+      low_points_ == 0 ? std::string()
+      : fidelity_terms_ == 0
+          ? fmt::format(" ({} of them on the small specimens, no large-specimen point yet to tell the fidelities apart)",
+                        low_points_)
+          : fmt::format(" ({} of them on the small specimens, told apart by a fidelity indicator{}; the prediction is "
+                        "the large specimens')",
+                        low_points_, fidelity_terms_ > 1 ? " and its products with the linear terms" : "");
   return fmt::format(
       "per confining pressure, the curves q/sigma3 and eps_v at {} strains and the {} responses, each a least-squares "
-      "{} polynomial ({} terms) in the coded free parameters, fitted to {} DEM-evaluated points; the misfit is "
+      "{} polynomial ({} terms) in the coded free parameters, fitted to {} DEM-evaluated points{}; the misfit is "
       "computed from the predicted curves",
-      grids_.empty() ? 0 : grids_.front().size(), spec_.responses.size(), form, terms_.size(), points_);
+      grids_.empty() ? 0 : grids_.front().size(), spec_.responses.size(), form, terms_.size(), points_, fidelity);
 }
 
 }  // namespace triaxcal::study::calibration

@@ -40,7 +40,10 @@ class CurveSurrogate {
   // best where the search is, without forgetting the points far away.
   bool fit(const std::vector<Evaluation>& evaluations, const std::vector<double>& centre = {}, double radius = 0.0);
 
-  // Predicted overall misfit at coded x.
+  // Points on the small specimens (Evaluation::fidelity low) are fitted
+  // with a fidelity indicator (calibration.hpp, "Multi-fidelity").
+  //
+  // Predicted overall misfit at coded x, on the design's own specimens.
   [[nodiscard]] double misfit(const std::vector<double>& coded) const;
   [[nodiscard]] int terms() const { return static_cast<int>(terms_.size()); }
   [[nodiscard]] int points() const { return points_; }
@@ -55,6 +58,8 @@ class CurveSurrogate {
   std::vector<Eigen::MatrixXd> coefficients_;  // per target: terms x features
   std::vector<std::vector<bool>> usable_;     // per target and feature: fitted (finite everywhere)
   int points_ = 0;
+  int low_points_ = 0;      // of them, on the small specimens (multi-fidelity)
+  int fidelity_terms_ = 0;  // indicator (1), then its products with the linear terms (k more)
 };
 
 }  // namespace triaxcal::study::calibration

@@ -231,7 +231,7 @@ class Driver {
       }
       auto xc = x0c;
       xc[static_cast<std::size_t>(i)] += xc[static_cast<std::size_t>(i)] > 0.5 ? -0.3 : 0.3;
-      const auto e = ev0.evaluate({calibration::from_coded(base_.free, xc)}, fitted_, seed, "direction").front();
+      const auto e = ev0.evaluate({calibration::from_coded(base_.free, xc)}, fitted_, seed, "direction", calibration::Fidelity::high).front();
       r_.runs_used += e.new_runs;
       const auto v = vector_of(e.runs, base_);
       if (v.empty()) {
@@ -282,7 +282,7 @@ class Driver {
       calibration::DbEvaluator ev(d_, sc, db_, ex_, o_.runner, d_.name);
       std::vector<double> x = r_.base.best;
       for (const auto& p : c.parameters) x.push_back(p.probe_value);
-      const auto e = ev.evaluate({x}, fitted_, seed, "probe " + name).front();
+      const auto e = ev.evaluate({x}, fitted_, seed, "probe " + name, calibration::Fidelity::high).front();
       r_.runs_used += e.new_runs;
       const auto v = vector_of(e.runs, sc);
       if (v.empty()) {

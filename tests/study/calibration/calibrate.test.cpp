@@ -61,12 +61,14 @@ class ModelEvaluator final : public Evaluator {
  public:
   ModelEvaluator(const CalibrationSpec& s, double noise) : spec_(s), noise_(noise) {}
   std::vector<Evaluation> evaluate(const std::vector<std::vector<double>>& points, const std::vector<int>& targets,
-                                   const std::vector<std::uint64_t>& seeds, const std::string& origin) override {
+                                   const std::vector<std::uint64_t>& seeds, const std::string& origin,
+                                   Fidelity fidelity) override {
     std::vector<Evaluation> out;
     for (const auto& v : points) {
       Evaluation e;
       e.values = v;
       e.origin = origin;
+      e.fidelity = fidelity;
       for (int t : targets)
         for (auto seed : seeds) {
           TestRun r;
@@ -80,8 +82,15 @@ class ModelEvaluator final : public Evaluator {
             e.runs.push_back(r);
             continue;
           }
-          r.curve = model_curve(v, spec_.targets[static_cast<std::size_t>(t)].confining_pressure_kPa, noise_,
-                                seed * 7919 + static_cast<std::uint64_t>(runs));
+          // The small specimens (multi-fidelity) are a biased and noisier
+          // version of the model: stronger, softer, as fewer and larger
+          // grains across a specimen are.
+          const bool low = fidelity == Fidelity::low;
+          std::vector<double> at = v;
+          if (low) at[0] *= 1.0 + low_fidelity_bias, at[1] *= 1.0 - low_fidelity_bias;
+          r.particles = low ? 1000 : 4000;
+          r.curve = model_curve(at, spec_.targets[static_cast<std::size_t>(t)].confining_pressure_kPa,
+                                low ? 2.0 * noise_ : noise_, seed * 7919 + static_cast<std::uint64_t>(runs));
           for (const auto& [name, value] : engine::named_values(engine::compute_responses(r.curve)))
             r.responses[name] = value;
           r.misfit = test_misfit(r.curve, r.responses, spec_.targets[static_cast<std::size_t>(t)], spec_);
@@ -92,9 +101,12 @@ class ModelEvaluator final : public Evaluator {
     }
     return out;
   }
-  std::vector<Evaluation> stored(const std::vector<int>&, const std::vector<std::uint64_t>&) override { return {}; }
+  std::vector<Evaluation> stored(const std::vector<int>&, const std::vector<std::uint64_t>&, Fidelity) override {
+    return {};
+  }
   int runs = 0;
   std::optional<double> fail_above_mu;
+  double low_fidelity_bias = 0.0;  // relative shift of mu (up) and E (down) on the small specimens
 
  private:
   const CalibrationSpec& spec_;
@@ -104,7 +116,7 @@ class ModelEvaluator final : public Evaluator {
 // A stand-in for the cost model: a run's particle-timesteps grow as
 // sqrt(E) (the shear steps at a fixed inertial number, docs/design.md
 // section 7), the 50 kPa test dearer than the 200 kPa one as sqrt(1/p).
-double model_run_steps(const std::vector<double>& values, int target) {
+double model_run_steps(const std::vector<double>& values, int target, Fidelity = Fidelity::high) {
   return 1.0e6 * std::sqrt(values[1] / 100.0) * (target == 0 ? 2.0 : 1.0);
 }
 
@@ -163,7 +175,7 @@ TEST_CASE("the surrogate reproduces a model that is quadratic in the coded param
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int i = 0; i < 40; ++i) pts.push_back(from_coded(spec.free, {u(rng), u(rng), u(rng), u(rng)}));
-  auto evs = ev.evaluate(pts, {0, 1}, {1}, "test");
+  auto evs = ev.evaluate(pts, {0, 1}, {1}, "test", Fidelity::high);
   std::vector<std::vector<double>> grids;
   for (const auto& t : spec.targets) grids.push_back(strain_grid(t, 0.1, spec.grid_points));
   CurveSurrogate sur(spec, {0, 1}, grids);
@@ -171,7 +183,7 @@ TEST_CASE("the surrogate reproduces a model that is quadratic in the coded param
   CHECK(sur.terms() == 15);  // 1 + 4 + 4 + 6: the full quadratic
   // The surrogate's misfit at a fresh point is close to the model's.
   const std::vector<double> x{0.6, 150.0, 0.25, 0.5};
-  const auto e = ev.evaluate({x}, {0, 1}, {1}, "test").front();
+  const auto e = ev.evaluate({x}, {0, 1}, {1}, "test", Fidelity::high).front();
   std::vector<TestMisfit> ms;
   for (const auto& r : e.runs) ms.push_back(r.misfit);
   CHECK(sur.misfit(to_coded(spec.free, x)) == Approx(overall_misfit(ms)).margin(0.03));
@@ -337,4 +349,76 @@ TEST_CASE("a bound at the physical limit is not widened and stays listed on a bo
   CHECK(r.on_bound == std::vector<std::string>{"material.sliding_friction"});
   CHECK(std::any_of(r.notes.begin(), r.notes.end(),
                     [](const std::string& n) { return n.find("physical limit 0.5") != std::string::npos; }));
+}
+
+TEST_CASE("the surrogate tells the small specimens' bias from the large specimens' surface", "[calibration][fidelity]") {
+  const std::vector<double> truth{0.45, 120.0, 0.3};
+  const auto spec = three_parameter_spec(truth, 1.0, 200);
+  ModelEvaluator ev(spec, 0.0);
+  ev.low_fidelity_bias = 0.3;
+  // Points about the truth (coded half-width 0.4), where a quadratic
+  // follows the model closely: what is left is the bias.
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-0.4, 0.4);
+  const auto at_truth = to_coded(spec.free, truth);
+  const auto near_truth = [&] {
+    std::vector<double> c = at_truth;
+    for (double& x : c) x += u(rng);
+    return from_coded(spec.free, c);
+  };
+  std::vector<std::vector<double>> low, high;
+  for (int i = 0; i < 16; ++i) low.push_back(near_truth());
+  for (int i = 0; i < 6; ++i) high.push_back(near_truth());
+  auto evs = ev.evaluate(low, {0, 1}, {1}, "space-filling", Fidelity::low);
+  std::vector<std::vector<double>> grids;
+  for (const auto& t : spec.targets) grids.push_back(strain_grid(t, 0.1, spec.grid_points));
+
+  // The small specimens alone: their surface has its minimum elsewhere, so
+  // the truth fits badly there.
+  CurveSurrogate small_only(spec, {0, 1}, grids);
+  REQUIRE(small_only.fit(evs));
+  const double biased = small_only.misfit(at_truth);
+  CHECK(biased > 0.03);
+
+  // With a few large-specimen points, the fidelity terms take the bias up
+  // and the prediction is the large specimens': the truth fits closely.
+  for (auto& e : ev.evaluate(high, {0, 1}, {1}, "surrogate", Fidelity::high)) evs.push_back(e);
+  CurveSurrogate both(spec, {0, 1}, grids);
+  REQUIRE(both.fit(evs));
+  CHECK_THAT(both.description(), Catch::Matchers::Contains("16 of them on the small specimens"));
+  CHECK_THAT(both.description(), Catch::Matchers::Contains("products with the linear terms"));
+  CHECK(both.misfit(at_truth) < 0.1 * biased);
+  CHECK(both.misfit(at_truth) < 0.01);
+}
+
+TEST_CASE("a multi-fidelity calibration explores on small specimens and answers on the design's",
+          "[calibration][fidelity]") {
+  const std::vector<double> truth{0.45, 120.0, 0.3};
+  auto spec = three_parameter_spec(truth, 1.0, 90);
+  spec.low_fidelity_particles = 1000;
+  ModelEvaluator ev(spec, 0.01);
+  ev.low_fidelity_bias = 0.15;
+  const auto r = calibrate(spec, {1}, ev);
+  INFO(r.stop_reason);
+  REQUIRE(r.best.size() == 3);
+  // 4 (k + 1) = 16 space-filling points on the small specimens, 2 tests each.
+  CHECK(r.low_fidelity_runs == 32);
+  int low_points = 0;
+  for (const auto& e : r.history) {
+    if (e.origin == "space-filling") CHECK(e.fidelity == Fidelity::low);
+    if (e.fidelity == Fidelity::low) ++low_points;
+    else if (std::isfinite(e.misfit)) CHECK(r.best_misfit <= e.misfit);
+  }
+  CHECK(low_points == 16);
+  CHECK(r.runs_used <= spec.budget_runs);
+  // The answer is the large specimens' truth, not the small ones' biased
+  // optimum (mu 15 % lower, E 15 % higher there).
+  CHECK(r.best[0] == Approx(truth[0]).margin(0.03));
+  CHECK(r.best[1] == Approx(truth[1]).epsilon(0.10));
+  CHECK(r.best[2] == Approx(truth[2]).margin(0.04));
+  CHECK(r.best_misfit < 0.03);
+  const auto j = nlohmann::json::parse(result_json(spec, r));
+  CHECK(j["fidelity"]["low_fidelity_particles"] == 1000);
+  CHECK(j["fidelity"]["low_fidelity_runs"] == 32);
+  CHECK(j["history"][0]["fidelity"] == "low");
 }

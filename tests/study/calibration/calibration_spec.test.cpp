@@ -76,7 +76,7 @@ TEST_CASE("bad budgets and extend_bounds are refused naming the file and key", "
   const Design design = design_with(kFriction, "");
   const auto spec = calibration::read_calibration_spec(design);
   const auto cost = calibration::run_particle_steps_model(design, spec);
-  const double point = cost({0.325}, 0) + cost({0.325}, 1);
+  const double point = cost({0.325}, 0, calibration::Fidelity::high) + cost({0.325}, 1, calibration::Fidelity::high);
   CHECK_THROWS_WITH(calibration::read_calibration_spec(
                         design_with(kFriction, fmt::format("budget_particle_steps = {:.6g}", 0.5 * point))),
                     Contains("spec.toml: calibration.budget_particle_steps") && Contains("less than one point's"));
@@ -103,4 +103,29 @@ TEST_CASE("bounds beyond the physical range are read with a warning naming the f
                                    Contains("outside what the material can have"));
   // Bounds stay as given: a soft E is allowed.
   CHECK(soft.free[1].upper == Approx(400.0));
+}
+
+TEST_CASE("low_fidelity_particles is read, and refused where it cannot explore", "[calibration][fidelity]") {
+  CHECK(calibration::read_calibration_spec(design_with(kFriction, "")).low_fidelity_particles == 0);
+  const Design design = design_with(kFriction, "low_fidelity_particles = 100");
+  const auto spec = calibration::read_calibration_spec(design);
+  CHECK(spec.low_fidelity_particles == 100);
+  // The small specimens' runs: the same inputs but the particle count, and
+  // cheaper (fewer and larger spheres, a longer time step).
+  const auto low = calibration::spec_for(design, spec, spec.targets[0], {0.3}, 1, calibration::Fidelity::low);
+  const auto high = calibration::spec_for(design, spec, spec.targets[0], {0.3}, 1, calibration::Fidelity::high);
+  CHECK(low.particle_count == 100);
+  CHECK(high.particle_count == 300);
+  CHECK(low.diameter == high.diameter);
+  const auto cost = calibration::run_particle_steps_model(design, spec);
+  CHECK(cost({0.3}, 0, calibration::Fidelity::low) < 0.5 * cost({0.3}, 0, calibration::Fidelity::high));
+
+  CHECK_THROWS_WITH(calibration::read_calibration_spec(design_with(kFriction, "low_fidelity_particles = 300")),
+                    Contains("spec.toml:") && Contains("calibration.low_fidelity_particles = 300 must be fewer than") &&
+                        Contains("particle_count = 300"));
+  CHECK_THROWS_WITH(
+      calibration::read_calibration_spec(design_with(kFriction, "low_fidelity_particles = 100\nmode = \"direct\"")),
+      Contains("calibration.low_fidelity_particles needs mode = \"surrogate\""));
+  CHECK_THROWS_WITH(calibration::read_calibration_spec(design_with(kFriction, "low_fidelity_particles = 2.5")),
+                    Contains("calibration.low_fidelity_particles") && Contains("must be an integer"));
 }

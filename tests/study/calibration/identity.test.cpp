@@ -114,7 +114,7 @@ TEST_CASE("identity: engine-made recordings at known parameters are calibrated b
 
   // The truth's own misfit at the calibration's seed: what a perfect answer
   // scores, given that packings differ between seeds.
-  const auto truth_runs = evaluator.evaluate({{mu_true, e_true}}, {0, 1}, design.seeds, "truth").front();
+  const auto truth_runs = evaluator.evaluate({{mu_true, e_true}}, {0, 1}, design.seeds, "truth", calibration::Fidelity::high).front();
   std::vector<calibration::TestMisfit> tm;
   for (const auto& run : truth_runs.runs) {
     REQUIRE(run.ok);
@@ -143,7 +143,7 @@ TEST_CASE("identity: engine-made recordings at known parameters are calibrated b
   // threshold. A poorly determined one: the valley's points at either end of
   // its range fit, in the DEM, within the threshold up to the replicate scatter.
   const auto dem_misfit = [&](const std::vector<double>& point, const std::string& label) {
-    const auto e = evaluator.evaluate({point}, {0, 1}, design.seeds, label).front();
+    const auto e = evaluator.evaluate({point}, {0, 1}, design.seeds, label, calibration::Fidelity::high).front();
     std::vector<calibration::TestMisfit> m;
     for (const auto& run : e.runs) {
       REQUIRE(run.ok);

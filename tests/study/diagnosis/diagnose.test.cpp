@@ -95,7 +95,7 @@ leading = 1
   std::vector<int> tests(cal.targets.size());
   for (std::size_t i = 0; i < tests.size(); ++i) tests[i] = static_cast<int>(i);
   std::vector<calibration::TestMisfit> misfits;
-  for (const auto& run : evaluator.evaluate({truth}, tests, design.seeds, "truth").front().runs) {
+  for (const auto& run : evaluator.evaluate({truth}, tests, design.seeds, "truth", calibration::Fidelity::high).front().runs) {
     REQUIRE(run.ok);
     misfits.push_back(run.misfit);
   }
