@@ -40,7 +40,7 @@ ReportResult write_diagnosis_report(const DiagnosisResult& r, const std::string&
   md += fmt::format("- missing physics: `{}`\n- RMSE (verified overall misfit) before: {}, after: {}{}\n"
                     "- replicate scatter (misfit between two packings of the base answer): {}\n- DEM runs used: {}{}\n\n",
                     r.missing_physics, num(r.rmse_before), num(r.rmse_after),
-                    r.rmse_before > 0 && r.missing_physics != "none"
+                    r.rmse_before > 0 && study::diagnosis::find_candidate(r.missing_physics) != nullptr
                         ? fmt::format(" ({:.0f} % lower)", 100.0 * (1.0 - r.rmse_after / r.rmse_before))
                         : "",
                     r.replicate_scatter >= 0 ? num(r.replicate_scatter) : "not measured", r.runs_used,

@@ -45,7 +45,11 @@ std::vector<Candidate> make_catalog() {
       "dilation: compare the friction angles first.",
       {{"material.rolling_friction", 0.0, 0.5, false, 0.3, 0.3, 0.0}},
       {{"material.rolling_model", "epsd2"}},
-      {}});
+      {},
+      "Grain shape raises phi' without an intercept: every class can show it, within the largest peak angle a sand "
+      "shows in triaxial compression, phi_cs + 12 deg (Bolton 1986, Geotechnique 36(1): phi_peak - phi_cs = 3 I_R, "
+      "I_R <= 4). A fit whose 10 kPa strength exceeds that envelope plus the class's intercept is implausible for "
+      "any class that bounds the intercept."});
 
   // platen friction 0.6 with 8 rings (mean of seeds 101-103 against the
   // mean without): max contraction +0.13 / +0.32 / +0.40 %, eps_v end
@@ -67,7 +71,10 @@ std::vector<Candidate> make_catalog() {
       "difference is mostly in eps_v, while q/sigma3 changes little.",
       {{"boundary.platen_friction", 0.0, 1.0, false, 0.6, 0.6, 0.0}},
       {},
-      {{"boundary.lateral_rings", 8.0}}});
+      {{"boundary.lateral_rings", 8.0}},
+      "Platen friction is a property of the apparatus, not of the material: every class can show it. It adds "
+      "no intercept of its own (end effects raise the apparent strength by a few degrees at most on H/D = 2, "
+      "Bishop & Green 1965, Geotechnique 15(3)), so the fitted model is held to the class's envelope like any other."});
 
   // c = 150 kPa: phi_peak +7.2 / +2.2 / +0.5 deg, phi_cs +6.1 / +2.2 / +0.5
   // deg, E50 +36 / +13 / +4 %, psi_max +2.8 / +1.1 / -0.8 deg, eps_v end
@@ -88,7 +95,12 @@ std::vector<Candidate> make_catalog() {
       "looser and contracts a little more.",
       {{"material.cohesion_kPa", 0.0, 500.0, false, 150.0, 150.0, 0.0}},
       {},
-      {}});
+      {},
+      "The intercept itself. saturated_sand, dry_sand: none (c' = 0, a clean sand's strength is phi' alone); "
+      "moist_sand: apparent cohesion from suction, 5 kPa at most (Lu & Likos 2006); cemented_sand: no limit "
+      "(Clough et al. 1981); clay: c' up to about 25 kPa (Skempton 1964); unknown: no limit. The sources and numbers "
+      "are material_class.cpp's; the fitted model's 10 kPa strength must stay within phi_cs + 12 deg and that "
+      "intercept, plus the packing scatter."});
 
   // sigma_c = 3 MPa (same seed 101 with and without, so differences are the
   // effect alone): phi_peak 0.0 / -0.4 / -2.8 deg, psi_max 0.0 / -0.7 /
@@ -112,7 +124,11 @@ std::vector<Candidate> make_catalog() {
       "more contractive, the peak comes later; little or no change at the lowest pressure.",
       {{"material.crushing_strength_MPa", 1.0, 100.0, true, 3.0, 2.0, 100.0}},
       {},
-      {}});
+      {},
+      "Breakage lowers strength at high pressure and adds no intercept: every class can show it (weak or "
+      "carbonate grains break at laboratory stresses, Hardin 1985, J. Geotech. Eng. 111(10)). It cannot raise the "
+      "10 kPa strength, so the class's envelope bounds the rest of the fitted model (a friction raised to make up "
+      "for it)."});
 
   return c;
 }
@@ -221,6 +237,7 @@ std::string catalog_listing() {
       out += "\n";
     }
     out += "  signature:\n" + wrap(c.signature, 4);
+    out += "  plausibility (what each material class can show):\n" + wrap(c.plausibility, 4);
   }
   return out;
 }

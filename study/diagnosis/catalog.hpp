@@ -40,6 +40,11 @@ struct Candidate {
   std::vector<CandidateParameter> parameters;
   std::map<std::string, std::string> set_choices;  // choices set when on (material.rolling_model = epsd2)
   std::map<std::string, double> set_values;        // numeric settings when on (boundary.lateral_rings = 8)
+  // What each material class can show of this effect, in macroscopic terms
+  // and with a source. The measure is the same for every entry: the
+  // deviator at failure at 10 kPa of the fitted model against the class's
+  // largest (material_class.hpp); this says why that bounds this entry.
+  std::string plausibility;
 };
 
 // Every candidate, in a fixed order (a function-local static; never mutated).

@@ -1,21 +1,23 @@
-// The diagnosis driver (diagnose.hpp has the method).
+// The diagnosis driver: runs the calibrations and the DEM probes, measures
+// what the decision needs and hands it to decision_rules.hpp (diagnose.hpp
+// has the method).
 #include "study/diagnosis/diagnose.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fmt/core.h>
 #include <limits>
-#include <nlohmann/json.hpp>
+#include <map>
+#include <set>
 
 #include <Eigen/Dense>
 
 #include "engine/core/errors.hpp"
-#include "engine/protocol/spec_access.hpp"
+#include "study/analysis/bounds.hpp"
+#include "study/calibration/bound_extension.hpp"
 #include "study/calibration/db_evaluator.hpp"
 #include "study/calibration/run_cost.hpp"
-#include "study/design_reader.hpp"
 #include "study/diagnosis/catalog.hpp"
-#include "study/json_number.hpp"
 
 namespace triaxcal::study::diagnosis {
 namespace {
@@ -23,15 +25,7 @@ using calibration::CalibrationSpec;
 using calibration::Evaluation;
 using calibration::TestRun;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-constexpr std::array kKeys{"candidates", "budget_runs", "leading", "min_score", "none_ratio"};
-constexpr int kJudgeSeeds = 3;
-// The least calibrated strength of an effect, relative to its probe, that
-// counts as the effect being on (diagnose.hpp). End restraint saturates
-// early (platen friction 0.09 gave most of 0.6's restraint on a short
-// specimen), so the bar is low; a concealed control's sliver of cohesion
-// (0.04 of the probe) stays below it.
-constexpr double kMinStrength = 0.1;
+constexpr double kNoLimit = std::numeric_limits<double>::infinity();
 
 // The misfit's view of one test as a vector: q/sigma3 over the recorded
 // peak and eps_v over the recorded range on the strain grid, each weighted
@@ -50,9 +44,9 @@ std::vector<double> normalised(const engine::TestCurve& c, const calibration::Ta
   return v;
 }
 
-const TestRun* run_of(const std::vector<TestRun>& runs, int target) {
+const TestRun* run_of(const std::vector<TestRun>& runs, int target, std::optional<std::uint64_t> seed = std::nullopt) {
   for (const auto& r : runs)
-    if (r.target == target && r.ok) return &r;
+    if (r.target == target && r.ok && (!seed || r.seed == *seed)) return &r;
   return nullptr;
 }
 
@@ -65,14 +59,30 @@ CalibrationSpec with_candidate(const CalibrationSpec& base, const Candidate& c) 
   return s;
 }
 
+std::string cell_name(const MismatchCell& c) {
+  return fmt::format("{} {} at {:g} kPa", c.curve, c.range, c.confining_pressure_kPa);
+}
+
+double mean_of(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m += x;
+  return v.empty() ? kNaN : m / static_cast<double>(v.size());
+}
+
 class Driver {
  public:
   Driver(const Design& d, const CalibrationSpec& base, const DiagnosisSpec& spec, results_db::ResultsDb& db,
          Executor& ex, const DiagnoseOptions& o)
       : d_(d), base_(base), spec_(spec), db_(db), ex_(ex), o_(o) {
-    // The scatter is the yardstick, and the replicate packings at the
-    // answer are also the unbiased judges of a candidate (below): three.
-    base_.replicate_seeds = std::max(base_.replicate_seeds, kJudgeSeeds);
+    // The replicate packings are the yardstick (the packing quantile) and
+    // the unbiased judges of every model (diagnose.hpp, step 3).
+    base_.replicate_seeds = std::max(base_.replicate_seeds, spec_.replicate_seeds);
+    // Bounds are blamed before physics: the base calibration widens a bound
+    // its answer sits on whatever the design says (diagnose.hpp, step 2).
+    if (!base_.extend_bounds)
+      r_.notes.push_back("[calibration] extend_bounds = false is overridden: the diagnosis widens a bound the base "
+                         "answer sits on before it blames missing physics");
+    base_.extend_bounds = true;
     for (std::size_t i = 0; i < base_.targets.size(); ++i)
       if (!base_.targets[i].held_out) fitted_.push_back(static_cast<int>(i));
     for (int t : fitted_)
@@ -81,43 +91,55 @@ class Driver {
     for (int t : fitted_)
       grids_.push_back(calibration::strain_grid(base_.targets[static_cast<std::size_t>(t)], d.base.final_axial_strain,
                                                 base_.grid_points));
+    for (int i = 0; i < base_.replicate_seeds; ++i)
+      replicate_seeds_.push_back(d_.seeds.back() + 1000 + static_cast<std::uint64_t>(i));
+    r_.rules = spec_.rules;
+    r_.replicate_seeds = base_.replicate_seeds;
+    r_.independent_cells = 10 * static_cast<int>(fitted_.size());
+    resolve_material_class();
   }
 
   DiagnosisResult run() {
     log("== base calibration");
-    calibration::DbEvaluator ev0(d_, base_, db_, ex_, o_.runner, d_.name);
-    r_.base = calibration::calibrate(base_, d_.seeds, ev0, calibrate_options(base_));
+    {
+      calibration::DbEvaluator ev(d_, base_, db_, ex_, o_.runner, d_.name);
+      r_.base = calibration::calibrate(base_, d_.seeds, ev, calibrate_options(base_));
+    }
     r_.runs_used += r_.base.runs_used;
     r_.rmse_before = r_.rmse_after = r_.base.best_misfit;
     r_.replicate_scatter = r_.base.replicate_scatter;
+    DecisionInput in;
     if (r_.base.best.empty()) {
-      r_.conclusion = "the base calibration found no successful run: nothing can be diagnosed";
-      return std::move(r_);
+      in.base_available = false;
+      return finish(in);
     }
-    // A base answer held by a bound (the one rule, analysis/bounds.hpp)
-    // leaves a mismatch that wider bounds might remove: the diagnosis says
-    // so beside whatever it names.
+    in.bounds_unresolved = widen_base_bounds();
+    base_.free = r_.base.free;  // as widened: the coded directions and the candidates start from them
     r_.base_on_bound = calibration::keys_on_bound(r_.base.free, r_.base.best);
-    for (const auto& key : r_.base_on_bound)
-      r_.notes.push_back(fmt::format("the base answer has {} on a bound: part of the mismatch may be the bound's, not "
-                                     "missing physics",
-                                     key));
-    build_mismatch();
-    base_judged_ = judged_misfits(r_.base);
-    if (!base_judged_.empty()) r_.rmse_before = r_.rmse_after = mean(base_judged_);
-    const double m0 = r_.rmse_before, s = r_.base.replicate_scatter;
-    if (s > 0.0 && m0 <= spec_.none_ratio * s) {
-      r_.conclusion = fmt::format(
-          "nothing is missing: the calibrated base model's misfit {:.4f} is within {:g} x the replicate scatter "
-          "{:.4f} (the difference between two packings of the same model)",
-          m0, spec_.none_ratio, s);
-      for (const auto& name : spec_.candidates)
-        r_.ranking.push_back({name, 0.0, "not examined: the base model already fits within the replicate scatter"});
-      return std::move(r_);
+    r_.mismatch = map_of(r_.base, true);
+    for (const auto& c : r_.mismatch.cells)
+      if (c.significant) in.base_significant_cells.push_back(cell_name(c));
+    r_.base_judged = judged_misfits(r_.base);
+    if (!r_.base_judged.empty()) r_.rmse_before = r_.rmse_after = mean_of(r_.base_judged);
+    r_.packing_quantile = packing_quantile();
+    in.base_misfit = r_.rmse_before;
+    in.packing_quantile = r_.packing_quantile;
+    if (!in.bounds_unresolved.empty() || !std::isfinite(in.packing_quantile) || in.base_misfit <= in.packing_quantile) {
+      for (const auto& name : spec_.candidates) {
+        RankedCandidate rc;
+        rc.name = name;
+        rc.status = "not_examined";
+        rc.evidence = "not examined: the answer was settled before any candidate (conclusion)";
+        r_.ranking.push_back(rc);
+      }
+      return finish(in);
     }
-    signatures(ev0);
-    model();
-    return std::move(r_);
+    {
+      calibration::DbEvaluator ev(d_, base_, db_, ex_, o_.runner, d_.name);
+      signatures(ev);
+    }
+    model(in);
+    return finish(in);
   }
 
  private:
@@ -134,16 +156,108 @@ class Driver {
     return c;
   }
   int budget_left() const { return spec_.budget_runs - r_.runs_used; }
-
-  static double mean(const std::vector<double>& v) {
-    double m = 0.0;
-    for (double x : v) m += x;
-    return v.empty() ? kNaN : m / static_cast<double>(v.size());
+  // The fewest runs a calibration of `free_count` parameters is given:
+  // (fitted tests x seeds) x (2 x free + 3), a space-filling design and a
+  // first fit (calibrate.cpp).
+  int least_calibration_runs(std::size_t free_count) const {
+    return static_cast<int>(fitted_.size() * d_.seeds.size()) * (2 * static_cast<int>(free_count) + 3);
   }
 
-  // The overall misfit of a calibration's answer at each replicate seed
-  // (the "replicate" evaluation): packings the search never saw, so these
-  // are unbiased where the best verified misfit is the luckiest of many.
+  // The design's class, else the recordings' `# material_class:` header
+  // (all that give one must agree), else unknown.
+  void resolve_material_class() {
+    if (spec_.material_class) {
+      r_.material_class = *spec_.material_class;
+      r_.material_class_source = "design";
+      return;
+    }
+    std::set<std::string> named;
+    for (int t : fitted_) {
+      const auto& h = base_.targets[static_cast<std::size_t>(t)].header;
+      if (const auto it = h.find("material_class"); it != h.end()) named.insert(it->second);
+    }
+    r_.material_class_source = "not declared";
+    if (named.size() > 1) {
+      r_.notes.push_back("the recordings' material_class headers disagree: the class is taken as unknown");
+    } else if (named.size() == 1) {
+      const auto c = material_class_from(*named.begin());
+      if (!c)
+        throw engine::InputError(fmt::format("{}: recording header material_class: {} is not a material class ({})",
+                                             d_.path, *named.begin(), material_class_names()));
+      r_.material_class = *c;
+      r_.material_class_source = "recordings";
+    }
+  }
+
+  // Bounds first (diagnose.hpp, step 2). The base calibration widens a
+  // bound its answer sits on while its own budget lasts; a bound it could
+  // still widen (not at its physical limit) when that budget ended is
+  // widened here and the base re-calibrated from the diagnosis budget.
+  // Returns why a widenable bound stays unresolved (empty when none does).
+  std::string widen_base_bounds() {
+    std::vector<std::pair<std::size_t, analysis::BoundSide>> widenable;
+    const auto coded = calibration::to_coded(r_.base.free, r_.base.best);
+    for (std::size_t i = 0; i < r_.base.free.size(); ++i) {
+      const auto side = analysis::bound_side(coded[i]);
+      if (side == analysis::BoundSide::none) continue;
+      calibration::FreeParameter probe = r_.base.free[i];
+      if (calibration::extend_bound(probe, side)) widenable.push_back({i, side});
+      else
+        r_.notes.push_back(fmt::format("{} is on its bound at the limit the parameter may reach: the bound is the "
+                                       "material's, not a search bound to blame",
+                                       r_.base.free[i].key));
+    }
+    if (widenable.empty()) return {};
+    std::string keys;
+    for (const auto& [i, side] : widenable) keys += (keys.empty() ? "" : ", ") + r_.base.free[i].key;
+    // What the signatures will cost is kept back, so the candidates can
+    // still be probed; the re-calibration gets an equal share beside the
+    // leading candidates.
+    const int probes = static_cast<int>(fitted_.size() * (r_.base.free.size() + spec_.candidates.size()));
+    const int spare = budget_left() - probes;
+    const int least = least_calibration_runs(r_.base.free.size());
+    if (spare < least)
+      return fmt::format("{} on a bound, and the diagnosis budget ({} runs left, {} kept for the probes) cannot pay for "
+                         "a re-calibration with the bound widened ({} runs at least); raise [diagnosis] budget_runs",
+                         keys, budget_left(), probes, least);
+    CalibrationSpec widened = base_;
+    widened.free = r_.base.free;
+    for (const auto& [i, side] : widenable)
+      if (auto ext = calibration::extend_bound(widened.free[i], side)) r_.base_bound_extensions.push_back(*ext);
+    widened.budget_runs = std::max(least, spare / (spec_.leading + 1));
+    widened.budget_particle_steps.reset();  // the diagnosis budget is in runs
+    log(fmt::format("== base re-calibration with {} widened ({} runs at most)", keys, widened.budget_runs));
+    calibration::DbEvaluator ev(d_, widened, db_, ex_, o_.runner, d_.name);
+    auto copts = calibrate_options(widened);
+    copts.start = r_.base.best;
+    copts.initial_points = {r_.base.best};
+    auto res = calibration::calibrate(widened, d_.seeds, ev, copts);
+    r_.runs_used += res.runs_used;
+    if (res.best.empty()) return fmt::format("{} on a bound, and the re-calibration with it widened found no answer", keys);
+    r_.notes.push_back(fmt::format("the base answer had {} on a bound: widened and re-calibrated before any candidate "
+                                   "(verified misfit {:.4f} -> {:.4f})",
+                                   keys, r_.base.best_misfit, res.best_misfit));
+    r_.base = std::move(res);
+    r_.rmse_before = r_.rmse_after = r_.base.best_misfit;
+    r_.replicate_scatter = r_.base.replicate_scatter;
+    // Still on a bound it could widen: the budget ended first.
+    const auto again = calibration::to_coded(r_.base.free, r_.base.best);
+    std::string still;
+    for (std::size_t i = 0; i < r_.base.free.size(); ++i) {
+      calibration::FreeParameter probe = r_.base.free[i];
+      if (calibration::extend_bound(probe, analysis::bound_side(again[i])))
+        still += (still.empty() ? "" : ", ") + r_.base.free[i].key;
+    }
+    return still.empty() ? std::string()
+                         : fmt::format("{} still on a bound after the re-calibration, and the budget ended before it "
+                                       "could be widened further; raise [diagnosis] budget_runs",
+                                       still);
+  }
+
+  // The overall misfit of a calibration's answer against the recordings at
+  // each replicate seed, in seed order (the "replicate" evaluation):
+  // packings the search never saw, so unbiased where the best verified
+  // misfit is the luckiest of many.
   std::vector<double> judged_misfits(const calibration::CalibrationResult& c) const {
     std::vector<double> out;
     for (const auto& e : c.history) {
@@ -157,31 +271,76 @@ class Driver {
     return out;
   }
 
-  void build_mismatch() {
+  // Every run of the answer: the verification runs (design seeds) and the
+  // replicate runs, one packing per seed.
+  static std::vector<TestRun> answer_runs(const calibration::CalibrationResult& c) {
+    std::vector<TestRun> runs = c.best_runs;
+    for (const auto& e : c.history)
+      if (e.origin == "replicate") runs.insert(runs.end(), e.runs.begin(), e.runs.end());
+    return runs;
+  }
+
+  // The packing quantile Q (decision_rules.hpp) from the misfits between
+  // every pair of packings of the base answer (its seeds and the replicate
+  // seeds), scored as the misfit scores a recording: s = their RMS.
+  double packing_quantile() {
+    const auto runs = answer_runs(r_.base);
+    std::set<std::uint64_t> seeds;
+    for (const auto& r : runs) seeds.insert(r.seed);
+    const std::vector<std::uint64_t> order(seeds.begin(), seeds.end());
+    double sum = 0.0;
+    int pairs = 0;
+    for (std::size_t a = 0; a < order.size(); ++a)
+      for (std::size_t b = a + 1; b < order.size(); ++b) {
+        std::vector<calibration::TestMisfit> tests;
+        for (int t : fitted_) {
+          const auto* ra = run_of(runs, t, order[a]);
+          const auto* rb = run_of(runs, t, order[b]);
+          if (!ra || !rb) break;
+          calibration::Target as_target = base_.targets[static_cast<std::size_t>(t)];
+          as_target.curve = rb->curve;
+          as_target.responses = rb->responses;
+          tests.push_back(calibration::test_misfit(ra->curve, ra->responses, as_target, base_));
+        }
+        if (tests.size() != fitted_.size()) continue;
+        const double m = calibration::overall_misfit(tests);
+        r_.packing_misfits.push_back(m);
+        sum += m * m;
+        ++pairs;
+      }
+    if (pairs == 0) return kNaN;
+    r_.packing_scatter = std::sqrt(sum / pairs);
+    return packing_misfit_quantile(r_.packing_scatter, r_.independent_cells, spec_.rules.packing_quantile);
+  }
+
+  // The mismatch map of an answer: every packing of it against the
+  // recordings; with `keep_curves`, the base curves for the report.
+  MismatchMap map_of(const calibration::CalibrationResult& c, bool keep_curves) {
+    const auto runs = answer_runs(c);
     std::vector<MismatchInput> in;
-    const Evaluation* rep = nullptr;
-    for (const auto& e : r_.base.history)
-      if (e.origin == "replicate") rep = &e;
     for (int t : fitted_) {
-      const auto* best = run_of(r_.base.best_runs, t);
+      const auto* best = run_of(c.best_runs, t);
       if (best == nullptr) continue;
       MismatchInput m;
       m.confining_pressure_kPa = base_.targets[static_cast<std::size_t>(t)].confining_pressure_kPa;
       m.recorded = *base_.targets[static_cast<std::size_t>(t)].curve;
       m.simulated.push_back(best->curve);
-      if (rep)
-        if (const auto* rr = run_of(rep->runs, t)) m.simulated.push_back(rr->curve);
+      for (const auto& r : runs)
+        if (r.target == t && r.ok && r.seed != best->seed) m.simulated.push_back(r.curve);
       in.push_back(m);
-      DiagnosisResult::TestCurves tc;
-      tc.confining_pressure_kPa = m.confining_pressure_kPa;
-      tc.recorded = m.recorded;
-      tc.before = best->curve;
-      r_.curves.push_back(tc);
+      if (keep_curves) {
+        DiagnosisResult::TestCurves tc;
+        tc.confining_pressure_kPa = m.confining_pressure_kPa;
+        tc.recorded = m.recorded;
+        tc.before = best->curve;
+        r_.curves.push_back(tc);
+      }
     }
     try {
-      r_.mismatch = mismatch_map(in);
+      return mismatch_map(in);
     } catch (const std::exception& e) {
       r_.notes.push_back(std::string("mismatch map: ") + e.what());
+      return {};
     }
   }
 
@@ -268,6 +427,7 @@ class Driver {
           rc.not_applicable = p.key + " is already a free parameter of the base calibration";
       if (!rc.not_applicable.empty()) {
         rc.evidence = "not applicable: " + rc.not_applicable;
+        rc.status = "not_applicable";
         r_.ranking.push_back(rc);
         continue;
       }
@@ -275,6 +435,8 @@ class Driver {
       if (budget_left() < per_probe) {
         r_.budget_exhausted = true;
         rc.evidence = "not probed: the diagnosis budget ran out";
+        rc.status = "untested";
+        rc.untested = "the budget ran out before its probe";
         r_.ranking.push_back(rc);
         continue;
       }
@@ -287,6 +449,8 @@ class Driver {
       const auto v = vector_of(e.runs, sc);
       if (v.empty()) {
         rc.evidence = "the probe run failed: no signature";
+        rc.status = "untested";
+        rc.untested = "its probe run failed";
         r_.ranking.push_back(rc);
         continue;
       }
@@ -295,19 +459,19 @@ class Driver {
       const double dot = ps.dot(pr), ps2 = ps.squaredNorm();
       rc.score = dot > 0.0 && ps2 > 0.0 && pr2 > 0.0 ? dot * dot / (ps2 * pr2) : 0.0;
       const double amplitude = ps2 > 0.0 ? dot / ps2 : 0.0;
-      // Where the matched part is largest: the test and curve holding most of
-      // the signature's projected energy.
-      std::string where;
-      double most = -1.0;
+      // Where the matched part is largest: the curve/pressure pieces holding
+      // the majority of the signature's projected energy (rule b).
+      std::vector<std::pair<CurvePiece, double>> energy;
       const Eigen::Index g = static_cast<Eigen::Index>(grids_.front().size());
       for (std::size_t i = 0; i < fitted_.size(); ++i)
-        for (int curve = 0; curve < 2; ++curve) {
-          const double part = ps.segment(static_cast<Eigen::Index>(i) * 2 * g + curve * g, g).squaredNorm();
-          if (part > most)
-            most = part,
-            where = fmt::format("{} at {:g} kPa", curve == 0 ? "q/sigma3" : "eps_v",
-                                base_.targets[static_cast<std::size_t>(fitted_[i])].confining_pressure_kPa);
-        }
+        for (int curve = 0; curve < 2; ++curve)
+          energy.push_back({CurvePiece{curve == 0 ? kCurveQ : kCurveVolumetric,
+                                       base_.targets[static_cast<std::size_t>(fitted_[i])].confining_pressure_kPa},
+                            ps.segment(static_cast<Eigen::Index>(i) * 2 * g + curve * g, g).squaredNorm()});
+      rc.signature_where = where_largest(energy, spec_.rules.signature_share);
+      std::string where;
+      for (const auto& piece : rc.signature_where)
+        where += fmt::format("{}{} at {:g} kPa", where.empty() ? "" : ", ", piece.curve, piece.confining_pressure_kPa);
       std::string probe;
       for (const auto& p : c.parameters) probe += fmt::format("{}{} = {:g}", probe.empty() ? "" : ", ", p.key, p.probe_value);
       rc.evidence = fmt::format(
@@ -322,33 +486,130 @@ class Driver {
                      [](const RankedCandidate& a, const RankedCandidate& b) { return a.score > b.score; });
   }
 
-  void model() {
-    const double m0 = r_.rmse_before, s = std::max(r_.base.replicate_scatter, 0.0);
-    const double n_eff = 10.0 * static_cast<double>(fitted_.size());
+  // The calibrated strength of the candidate's effect relative to its
+  // probe's: the coded distance of the fitted value from its off value over
+  // the probe's (catalog.hpp), the weakest of its parameters.
+  double strength_of(const Candidate& c, const std::vector<double>& fitted) const {
+    double strength = 1.0;
+    for (std::size_t j = 0; j < c.parameters.size(); ++j) {
+      const auto& p = c.parameters[j];
+      const std::vector<calibration::FreeParameter> one{{p.key, p.lower, p.upper, p.log_scale}};
+      const double off = calibration::to_coded(one, {p.off_value})[0];
+      const double probe = calibration::to_coded(one, {p.probe_value})[0];
+      const double got = calibration::to_coded(one, {fitted[base_.free.size() + j]})[0];
+      strength = std::min(strength, std::abs(got - off) / std::max(std::abs(probe - off), 1e-12));
+    }
+    return strength;
+  }
+
+  // Rule b's measurements: the significant cells of the candidate's map on
+  // the pieces where its signature is largest, and those significant in
+  // its map but not in the base's.
+  void mismatch_left(const MismatchMap& after, const RankedCandidate& rc, CandidateMeasurements& m) const {
+    for (const auto& c : after.cells) {
+      if (!c.significant) continue;
+      const CurvePiece piece{c.curve, c.confining_pressure_kPa};
+      if (std::find(rc.signature_where.begin(), rc.signature_where.end(), piece) != rc.signature_where.end())
+        m.remaining_cells.push_back(cell_name(c));
+      const bool was = std::any_of(r_.mismatch.cells.begin(), r_.mismatch.cells.end(), [&](const MismatchCell& b) {
+        return b.significant && b.curve == c.curve && b.range == c.range &&
+               b.confining_pressure_kPa == c.confining_pressure_kPa;
+      });
+      if (!was) m.new_cells.push_back(cell_name(c));
+    }
+  }
+
+  // The recordings' critical-state angle (mean over the fitted tests), else
+  // the base answer's: the phi of the class's envelope (material_class.hpp).
+  double critical_state_angle_deg() const {
+    std::vector<double> recorded, simulated;
+    for (int t : fitted_) {
+      const auto& r = base_.targets[static_cast<std::size_t>(t)].responses;
+      if (const auto it = r.find("phi_cs_deg"); it != r.end() && std::isfinite(it->second)) recorded.push_back(it->second);
+      if (const auto* run = run_of(r_.base.best_runs, t))
+        if (const auto it = run->responses.find("phi_cs_deg"); it != run->responses.end() && std::isfinite(it->second))
+          simulated.push_back(it->second);
+    }
+    return !recorded.empty() ? mean_of(recorded) : mean_of(simulated);
+  }
+
+  // Rule c's measurement: the deviator at failure of a drained test at the
+  // plausibility pressure at the fitted values, at the design's first seed
+  // and the replicate seeds, on the lowest-pressure test's specimen. No run
+  // when the class sets no limit. Empty (untested) when the budget cannot
+  // pay for it or a run fails.
+  std::optional<CandidateMeasurements::Plausibility> plausibility(const CalibrationSpec& sc,
+                                                                  const std::vector<double>& fitted, std::string& why) {
+    CandidateMeasurements::Plausibility p;
+    const double s3 = spec_.rules.plausibility_pressure_kPa;
+    p.allowed_kPa = largest_deviator_at_failure_kPa(r_.material_class, s3, critical_state_angle_deg());
+    if (!std::isfinite(p.allowed_kPa)) {
+      p.deviator_kPa = kNaN;
+      return p;
+    }
+    std::vector<std::uint64_t> seeds{d_.seeds.front()};
+    seeds.insert(seeds.end(), replicate_seeds_.begin(), replicate_seeds_.end());
+    if (budget_left() < static_cast<int>(seeds.size())) {
+      why = fmt::format("no budget left for its {} plausibility runs", seeds.size());
+      return std::nullopt;
+    }
+    CalibrationSpec low = sc;
+    calibration::Target t = base_.targets[static_cast<std::size_t>(fitted_.front())];
+    t.confining_pressure_kPa = s3;
+    t.curve.reset();
+    t.responses.clear();
+    t.source = "plausibility";
+    t.held_out = false;
+    low.targets = {t};
+    calibration::DbEvaluator ev(d_, low, db_, ex_, o_.runner, d_.name);
+    const auto e = ev.evaluate({fitted}, {0}, seeds, "plausibility").front();
+    r_.runs_used += e.new_runs;
+    std::vector<double> q;
+    for (const auto& run : e.runs)
+      if (const auto it = run.responses.find("q_peak_kPa"); run.ok && it != run.responses.end()) q.push_back(it->second);
+    if (q.size() != seeds.size()) {
+      why = "a plausibility run failed";
+      return std::nullopt;
+    }
+    p.seeds = static_cast<int>(q.size());
+    p.deviator_kPa = mean_of(q);
+    double ss = 0.0;
+    for (double x : q) ss += (x - p.deviator_kPa) * (x - p.deviator_kPa);
+    p.scatter_kPa = q.size() > 1 ? std::sqrt(ss / static_cast<double>(q.size() - 1)) : 0.0;
+    return p;
+  }
+
+  void mark_untested(RankedCandidate& rc, const std::string& why, DecisionInput& in) {
+    rc.status = "untested";
+    rc.untested = why;
+    in.untested.push_back({rc.name, why});
+  }
+
+  void model(DecisionInput& in) {
+    const double m0 = r_.rmse_before;
+    const double n_eff = static_cast<double>(r_.independent_cells);
+    for (const auto& rc : r_.ranking)
+      if (rc.status == "untested") in.untested.push_back({rc.name, rc.untested});
     std::vector<RankedCandidate*> leading;
     for (auto& rc : r_.ranking)
-      if (rc.not_applicable.empty() && rc.score >= spec_.min_score && static_cast<int>(leading.size()) < spec_.leading)
+      if (rc.status == "not_modelled" && rc.score >= spec_.rules.min_score &&
+          static_cast<int>(leading.size()) < spec_.leading)
         leading.push_back(&rc);
-    if (leading.empty()) {
-      r_.conclusion = fmt::format(
-          "no candidate's signature explains {:.0f} % or more of the mismatch the base parameters cannot absorb: "
-          "the mismatch (misfit {:.4f} against a replicate scatter of {:.4f}) is not one the catalog can name",
-          100.0 * spec_.min_score, m0, s);
-      return;
-    }
-    double best_aic = 0.0, chosen_misfit = kNaN;
-    RankedCandidate* chosen = nullptr;
-    std::optional<calibration::CalibrationResult> chosen_result;
-    for (std::size_t i = 0; i < leading.size() && !cancelled(); ++i) {
+    std::vector<std::optional<calibration::CalibrationResult>> results(leading.size());
+    std::vector<RankedCandidate*> judged;
+    for (std::size_t i = 0; i < leading.size(); ++i) {
       RankedCandidate& rc = *leading[i];
+      if (cancelled()) {
+        mark_untested(rc, "interrupted", in);
+        continue;
+      }
       const Candidate& c = *find_candidate(rc.name);
       CalibrationSpec sc = with_candidate(base_, c);
       const int share = budget_left() / static_cast<int>(leading.size() - i);
-      const int per_point = static_cast<int>(fitted_.size() * d_.seeds.size());
-      if (share < per_point * (2 * static_cast<int>(sc.free.size()) + 3)) {
+      if (share < least_calibration_runs(sc.free.size())) {
         r_.budget_exhausted = true;
-        r_.notes.push_back(fmt::format("no budget left to re-calibrate {} ({} runs left)", rc.name, budget_left()));
-        break;
+        mark_untested(rc, fmt::format("no budget left to re-calibrate it ({} runs left)", budget_left()), in);
+        continue;
       }
       sc.budget_runs = share;
       // The re-calibrations share [diagnosis] budget_runs; the particle-step
@@ -373,87 +634,98 @@ class Driver {
       r_.runs_used += res.runs_used;
       rc.recalibrated = true;
       rc.stop_reason = res.stop_reason;
-      if (res.best.empty()) continue;
-      for (std::size_t j = 0; j < sc.free.size(); ++j) rc.parameters.push_back({sc.free[j].key, res.best[j]});
-      rc.on_bound = calibration::keys_on_bound(res.free, res.best);
-      // Judged as the base was: at the same replicate seeds (its own
-      // calibration ran them at its answer), paired seed by seed, so the
-      // comparison is between models on the same packings and neither
-      // side profits from the search's luck.
-      const auto judged = judged_misfits(res);
-      const int extra = static_cast<int>(c.parameters.size());
-      if (judged.size() != base_judged_.size() || judged.empty()) {
-        rc.misfit_after = res.best_misfit;
-        rc.evidence += "; modelled, but its replicate runs are incomplete: not judged";
+      if (res.best.empty()) {
+        mark_untested(rc, "its re-calibration found no successful run", in);
         continue;
       }
-      std::vector<double> diff;
-      for (std::size_t j = 0; j < judged.size(); ++j) diff.push_back(base_judged_[j] - judged[j]);
-      const double gain = mean(diff);
-      double var = 0.0;
-      for (double d : diff) var += (d - gain) * (d - gain);
-      const double se = diff.size() > 1 ? std::sqrt(var / static_cast<double>(diff.size() - 1) / static_cast<double>(diff.size())) : kNaN;
-      const double m_c = mean(judged);
-      rc.misfit_after = m_c;
-      rc.aic_change = n_eff * std::log(m_c * m_c / (m0 * m0)) + 2.0 * extra;
-      // Beyond noise: a one-sided paired t test at 5 % (t > 2.92 with three
-      // pairs: the candidate's packings are not the base's, even at one
-      // seed, since the physics acts while the specimen is prepared), a
-      // gain of a tenth of the base misfit, and the effect really on: its
-      // calibrated strength at least kMinStrength of the probe's (coded distance
-      // from the effect's off value), not a sliver that only reshuffles the
-      // packing.
-      double strength = 1.0;
-      for (std::size_t j = 0; j < c.parameters.size(); ++j) {
-        const auto& p = c.parameters[j];
-        const std::vector<calibration::FreeParameter> one{{p.key, p.lower, p.upper, p.log_scale}};
-        const double off = calibration::to_coded(one, {p.off_value})[0];
-        const double probe = calibration::to_coded(one, {p.probe_value})[0];
-        const double got = calibration::to_coded(one, {res.best[base_.free.size() + j]})[0];
-        strength = std::min(strength, std::abs(got - off) / std::max(std::abs(probe - off), 1e-12));
+      for (std::size_t j = 0; j < sc.free.size(); ++j) rc.parameters.push_back({sc.free[j].key, res.best[j]});
+      rc.on_bound = calibration::keys_on_bound(res.free, res.best);
+      // Judged as the base was: at the same replicate seeds, paired seed by
+      // seed, so the comparison is between models on the same packings and
+      // neither side profits from the search's luck.
+      const auto after = judged_misfits(res);
+      rc.misfit_after = after.empty() ? res.best_misfit : mean_of(after);
+      if (after.size() != r_.base_judged.size() || after.empty()) {
+        mark_untested(rc, "its replicate runs are incomplete", in);
+        continue;
       }
-      const bool beyond_noise = gain > 2.92 * se && gain > 0.1 * m0 && strength >= kMinStrength;
+      CandidateMeasurements m;
+      m.name = rc.name;
+      for (std::size_t j = 0; j < after.size(); ++j) m.paired_gains.push_back(r_.base_judged[j] - after[j]);
+      m.misfit = rc.misfit_after;
+      m.aic_change = n_eff * std::log(m.misfit * m.misfit / (m0 * m0)) + 2.0 * static_cast<double>(c.parameters.size());
+      rc.aic_change = m.aic_change;
+      m.strength = strength_of(c, res.best);
+      mismatch_left(map_of(res, false), rc, m);
+      // Rule c costs DEM runs: measured only when the rest passed.
+      if (judge(m, m0, r_.packing_quantile, spec_.rules).failed.empty()) {
+        std::string why;
+        m.plausibility = plausibility(sc, res.best, why);
+        if (!m.plausibility) {
+          mark_untested(rc, why, in);
+          continue;
+        }
+      }
+      rc.measured = m;
+      rc.verdict = judge(m, m0, r_.packing_quantile, spec_.rules);
+      const auto& v = *rc.verdict;
       std::string held;
       for (const auto& key : rc.on_bound) held += (held.empty() ? "" : ", ") + key;
       rc.evidence += fmt::format(
-          "; modelled: misfit at {} replicate packings {:.4f} -> {:.4f} (paired gain {:.4f} +- {:.4f}), AIC change "
-          "{:+.1f}, strength {:.2f} of the probe{}{}",
-          judged.size(), m0, m_c, gain, se, rc.aic_change, strength,
-          !beyond_noise ? (strength < kMinStrength ? " (too weak to be the effect: the gain is packing noise)"
-                                          : " (the gain is within the replicate scatter)")
-                        : "",
-          held.empty() ? "" : "; on a bound: " + held);
-      if (rc.aic_change < best_aic && beyond_noise) {
-        best_aic = rc.aic_change;
-        chosen = &rc;
-        chosen_result = std::move(res);
-        chosen_misfit = m_c;
-      }
+          "; modelled: misfit at {} replicate packings {:.4f} -> {:.4f} (packing quantile {:.4f}; paired gain {:.4f} +- "
+          "{:.4f}, t = {:.2f} against {:.2f}), AIC change {:+.1f}, strength {:.2f} of the probe{}{}",
+          after.size(), m0, m.misfit, r_.packing_quantile, v.gain, v.gain_error, v.t, v.t_needed, m.aic_change,
+          m.strength, held.empty() ? "" : "; on a bound: " + held,
+          v.failed.empty() ? "" : "; fails: " + [&] {
+            std::string f;
+            for (const auto& x : v.failed) f += (f.empty() ? "" : "; ") + x;
+            return f;
+          }());
+      rc.status = v.qualifies ? "qualifies" : !v.implausible.empty() ? "implausible" : "ruled_out";
+      in.modelled.push_back({m, v});
+      results[i] = std::move(res);
+      judged.push_back(&rc);
     }
-    if (chosen == nullptr) {
-      r_.conclusion = fmt::format(
-          "none of the leading candidates improves the fit by more than its extra parameters cost (AIC) and the "
-          "replicate scatter allows: no missing physics is named (base misfit {:.4f}, scatter {:.4f})",
-          m0, s);
-      return;
+    decision_ = decide(in);
+    decided_ = true;
+    if (decision_.chosen >= 0) {
+      RankedCandidate& rc = *judged[static_cast<std::size_t>(decision_.chosen)];
+      const auto at = static_cast<std::size_t>(std::find(leading.begin(), leading.end(), &rc) - leading.begin());
+      r_.chosen = std::move(results[at]);
+      r_.rmse_after = rc.misfit_after;
+      for (auto& tc : r_.curves)
+        for (const auto& run : r_.chosen->best_runs)
+          if (run.ok && base_.targets[static_cast<std::size_t>(run.target)].confining_pressure_kPa == tc.confining_pressure_kPa) {
+            tc.after = run.curve;
+            tc.has_after = true;
+            break;
+          }
     }
-    const Candidate& c = *find_candidate(chosen->name);
-    r_.missing_physics = chosen->name;
-    r_.rmse_after = chosen_misfit;
-    std::string params;
-    for (const auto& [k, v] : chosen->parameters) params += fmt::format("{}{} = {:.4g}", params.empty() ? "" : ", ", k, v);
-    r_.conclusion = fmt::format("missing physics: {} ({}). {} Modelled with {}: misfit {:.4f} -> {:.4f} ({:.0f} % lower).",
-                                c.name, c.title, c.meaning.substr(0, c.meaning.find('.') + 1), params, m0,
-                                r_.rmse_after, 100.0 * (1.0 - r_.rmse_after / m0));
-    for (auto& tc : r_.curves) {
-      for (const auto& run : chosen_result->best_runs)
-        if (run.ok && base_.targets[static_cast<std::size_t>(run.target)].confining_pressure_kPa == tc.confining_pressure_kPa) {
-          tc.after = run.curve;
-          tc.has_after = true;
-          break;
-        }
+    if (decision_.best_partial >= 0) {
+      r_.best_partial = judged[static_cast<std::size_t>(decision_.best_partial)]->name;
+      r_.best_partial_gain = in.modelled[static_cast<std::size_t>(decision_.best_partial)].second.gain;
     }
-    r_.chosen = std::move(chosen_result);
+  }
+
+  DiagnosisResult finish(const DecisionInput& in) {
+    if (!decided_) decision_ = decide(in);
+    r_.missing_physics = decision_.missing_physics;
+    r_.remaining_mismatch = decision_.remaining_mismatch;
+    for (auto& rc : r_.ranking)
+      if (rc.status == "qualifies") rc.status = rc.name == r_.missing_physics ? "named" : "ruled_out";
+    if (const Candidate* c = find_candidate(r_.missing_physics)) {
+      std::string params;
+      for (const auto& rc : r_.ranking)
+        if (rc.name == c->name)
+          for (const auto& [k, v] : rc.parameters) params += fmt::format("{}{} = {:.4g}", params.empty() ? "" : ", ", k, v);
+      r_.conclusion = fmt::format("missing physics: {} ({}). {} Modelled with {}: misfit {:.4f} -> {:.4f} ({:.0f} % "
+                                  "lower). {}",
+                                  c->name, c->title, c->meaning.substr(0, c->meaning.find('.') + 1), params, r_.rmse_before,
+                                  r_.rmse_after, 100.0 * (1.0 - r_.rmse_after / r_.rmse_before), decision_.reason);
+    } else {
+      r_.conclusion = (r_.missing_physics == kAnswerNone ? "" : "unexplained: ") + decision_.reason;
+    }
+    return std::move(r_);
   }
 
   const Design& d_;
@@ -464,113 +736,18 @@ class Driver {
   const DiagnoseOptions& o_;
   std::vector<int> fitted_;
   std::vector<std::vector<double>> grids_;
-  std::vector<double> base_judged_;
+  std::vector<std::uint64_t> replicate_seeds_;
+  Decision decision_;
+  bool decided_ = false;
   DiagnosisResult r_;
 };
 
 }  // namespace
 
-DiagnosisSpec read_diagnosis_spec(const Design& design) {
-  DiagnosisSpec s;
-  for (const auto& c : catalog()) s.candidates.push_back(c.name);
-  const toml::node* node = design.extra.get("diagnosis");
-  if (node == nullptr) return s;
-  const detail::Locator where(design.path.empty() ? design.name : design.path);
-  if (!node->is_table()) where.fail(node->source(), "diagnosis must be a table");
-  for (const auto& [k, v] : *node->as_table()) {
-    const std::string key(k.str());
-    if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end())
-      where.fail(v.source(), fmt::format("diagnosis.{}: unknown key {}", key, detail::suggestion(key, kKeys)));
-    if (key == "candidates") {
-      const auto* a = v.as_array();
-      if (a == nullptr || a->empty()) where.fail(v.source(), "diagnosis.candidates must be a non-empty list of catalog names");
-      std::vector<std::string> names;
-      for (const auto& e : *a) {
-        const auto* str = e.as_string();
-        if (str == nullptr || find_candidate(str->get()) == nullptr)
-          where.fail(detail::located(e, v), fmt::format("diagnosis.candidates: {} is not in the catalog ({})",
-                                                        detail::value_text(e), candidate_names()));
-        names.push_back(str->get());
-      }
-      s.candidates.clear();
-      for (const auto& c : catalog())  // catalog order, once each
-        if (std::find(names.begin(), names.end(), c.name) != names.end()) s.candidates.push_back(c.name);
-    } else if (key == "budget_runs" || key == "leading") {
-      const auto* i = v.as_integer();
-      if (i == nullptr || i->get() < 1 || i->get() > 1000000)
-        where.fail(v.source(), fmt::format("diagnosis.{}: {} must be a positive integer", key, detail::value_text(v)));
-      (key == "leading" ? s.leading : s.budget_runs) = static_cast<int>(i->get());
-    } else {
-      const auto x = detail::number_of(v);
-      if (!x || !(*x >= 0.0))
-        where.fail(v.source(), fmt::format("diagnosis.{}: {} must be a non-negative number", key, detail::value_text(v)));
-      (key == "min_score" ? s.min_score : s.none_ratio) = *x;
-    }
-  }
-  return s;
-}
-
 DiagnosisResult diagnose(const Design& design, const calibration::CalibrationSpec& base_spec,
                          const DiagnosisSpec& spec, results_db::ResultsDb& db, Executor& executor,
                          const DiagnoseOptions& options) {
   return Driver(design, base_spec, spec, db, executor, options).run();
-}
-
-std::string diagnosis_json(const DiagnosisResult& r) {
-  using nlohmann::json;
-  json j;
-  j["missing_physics"] = r.missing_physics;
-  json ranking = json::array();
-  for (const auto& c : r.ranking) {
-    json e = {{"name", c.name}, {"score", number_or_null(c.score)}, {"evidence", c.evidence}};
-    if (!c.not_applicable.empty()) e["not_applicable"] = c.not_applicable;
-    e["recalibrated"] = c.recalibrated;
-    if (c.recalibrated) {
-      e["misfit_after"] = number_or_null(c.misfit_after);
-      e["aic_change"] = number_or_null(c.aic_change);
-      json p = json::object();
-      for (const auto& [k, v] : c.parameters) p[k] = v;
-      e["parameters"] = p;
-      e["stop_reason"] = c.stop_reason;
-      e["on_bound"] = c.on_bound;
-    }
-    ranking.push_back(e);
-  }
-  j["ranking"] = ranking;
-  j["rmse_before"] = number_or_null(r.rmse_before);
-  j["rmse_after"] = number_or_null(r.rmse_after);
-  j["rmse_definition"] =
-      "the calibration's verified overall misfit: RMS over tests of the normalised RMSE of q/sigma3 and eps_v on a "
-      "common strain grid (calibration.json misfit.definition)";
-  j["runs_used"] = r.runs_used;
-  j["budget_exhausted"] = r.budget_exhausted;
-  j["replicate_scatter"] = number_or_null(r.replicate_scatter);
-  j["conclusion"] = r.conclusion;
-  json base = json::object();
-  for (std::size_t i = 0; i < r.base.best.size(); ++i) base[r.base.free[i].key] = r.base.best[i];
-  j["base_parameters"] = base;
-  j["base_on_bound"] = r.base_on_bound;
-  if (r.chosen) {
-    json p = json::object();
-    for (std::size_t i = 0; i < r.chosen->best.size(); ++i) p[r.chosen->free[i].key] = r.chosen->best[i];
-    j["chosen_parameters"] = p;
-  }
-  json cells = json::array();
-  for (const auto& c : r.mismatch.cells)
-    cells.push_back({{"confining_pressure_kPa", c.confining_pressure_kPa}, {"curve", c.curve}, {"range", c.range},
-                     {"strain_from", c.strain_from}, {"strain_to", c.strain_to},
-                     {"bias", number_or_null(c.bias)}, {"rmse", number_or_null(c.rmse)},
-                     {"scatter", number_or_null(c.scatter)}, {"noise_floor", number_or_null(c.noise_floor)},
-                     {"significant", c.significant}});
-  json resp = json::array();
-  for (const auto& c : r.mismatch.responses)
-    resp.push_back({{"confining_pressure_kPa", c.confining_pressure_kPa}, {"response", c.response},
-                    {"recorded", number_or_null(c.recorded)}, {"simulated", number_or_null(c.simulated)},
-                    {"difference", number_or_null(c.difference)}, {"scatter", number_or_null(c.scatter)},
-                    {"significant", c.significant}});
-  j["mismatch"] = {{"cells", cells}, {"responses", resp}};
-  j["notes"] = r.notes;
-  return j.dump(2) + "\n";
 }
 
 }  // namespace triaxcal::study::diagnosis

@@ -1,0 +1,74 @@
+#include "study/diagnosis/material_class.hpp"
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace triaxcal::study::diagnosis {
+namespace {
+
+constexpr std::array<std::pair<MaterialClass, std::string_view>, 6> kNames{{
+    {MaterialClass::saturated_sand, "saturated_sand"},
+    {MaterialClass::dry_sand, "dry_sand"},
+    {MaterialClass::moist_sand, "moist_sand"},
+    {MaterialClass::cemented_sand, "cemented_sand"},
+    {MaterialClass::clay, "clay"},
+    {MaterialClass::unknown, "unknown"},
+}};
+
+constexpr double kNoLimit = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+std::string to_string(MaterialClass c) {
+  for (const auto& [k, name] : kNames)
+    if (k == c) return std::string(name);
+  return "unknown";
+}
+
+std::optional<MaterialClass> material_class_from(std::string_view name) {
+  for (const auto& [k, n] : kNames)
+    if (n == name) return k;
+  return std::nullopt;
+}
+
+std::string material_class_names() {
+  std::string out;
+  for (const auto& [k, name] : kNames) out += (out.empty() ? "" : ", ") + std::string(name);
+  return out;
+}
+
+ClassIntercept apparent_cohesion_limit(MaterialClass c) {
+  switch (c) {
+    case MaterialClass::saturated_sand:
+      return {0.0, "a clean saturated sand tested drained has no effective cohesion: its strength is phi' alone "
+                   "(Terzaghi's effective stress; Bolton 1986, Geotechnique 36(1))"};
+    case MaterialClass::dry_sand:
+      return {0.0, "a clean dry sand has no cohesion: no water, no suction, its strength is phi' alone (Bolton 1986, "
+                   "Geotechnique 36(1))"};
+    case MaterialClass::moist_sand:
+      return {5.0, "capillary suction gives a moist sand an apparent cohesion of a few kPa at most (suction stress of "
+                   "sands about 1-5 kPa: Lu & Likos 2006, J. Geotech. Geoenviron. Eng. 132(2))"};
+    case MaterialClass::cemented_sand:
+      return {kNoLimit, "cementation gives intercepts from a few kPa to several hundred kPa (Clough, Sitar, Bachus & "
+                        "Rad 1981, J. Geotech. Eng. Div. 107(6)): no limit"};
+    case MaterialClass::clay:
+      return {25.0, "the effective cohesion of clays is small, about 0 for normally consolidated clays and up to "
+                    "about 15-25 kPa for stiff overconsolidated ones (Skempton 1964, Geotechnique 14(2): London "
+                    "Clay c' about 15 kPa peak)"};
+    case MaterialClass::unknown:
+      break;
+  }
+  return {kNoLimit, "the material class is not declared: nothing is ruled out"};
+}
+
+double largest_deviator_at_failure_kPa(MaterialClass c, double sigma3_kPa, double phi_cs_deg) {
+  const double cohesion = apparent_cohesion_limit(c).apparent_cohesion_kPa;
+  if (!std::isfinite(cohesion) || !std::isfinite(phi_cs_deg)) return kNoLimit;
+  const double phi = (phi_cs_deg + kLargestPeakExcessDeg) * std::numbers::pi / 180.0;
+  const double n = (1.0 + std::sin(phi)) / (1.0 - std::sin(phi));
+  return sigma3_kPa * (n - 1.0) + 2.0 * cohesion * std::sqrt(n);
+}
+
+}  // namespace triaxcal::study::diagnosis

@@ -1,0 +1,57 @@
+#pragma once
+// What the tested material can show, in macroscopic terms (issue 15, item 3;
+// docs/diagnosis.md, "Plausibility"). A diagnosis names a candidate only
+// when its fitted model stays within what the declared class of material
+// can do: a cohesion that explains a clean sand's curves is a knob, not the
+// missing physics.
+//
+// The class comes from `[diagnosis] material_class` or, when the design does
+// not say, from the recordings' `# material_class:` header; `unknown` when
+// neither does (nothing is then ruled implausible).
+//
+// The measure is the same for every catalog entry: the deviator at failure
+// q_f of a simulated drained test at a low confining pressure (10 kPa, where
+// an intercept dominates the strength) at the fitted values, against the
+// largest q_f the class allows there (Mohr-Coulomb in triaxial compression,
+// sigma1 = sigma3 N + 2 c sqrt(N), N = (1 + sin phi) / (1 - sin phi)):
+//
+//   q_allowed = sigma3 (N - 1) + 2 c_class sqrt(N),  phi = phi_cs + 12 deg
+//
+// phi_cs is the recordings' critical-state angle; 12 deg is the largest
+// peak-over-critical excess a sand shows in triaxial compression (Bolton
+// 1986, Geotechnique 36(1): phi_peak - phi_cs = 3 I_R with I_R <= 4), so
+// phi alone is given its most generous low-pressure value; c_class is the
+// intercept the class can show (apparent_cohesion_limit_kPa).
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace triaxcal::study::diagnosis {
+
+enum class MaterialClass { saturated_sand, dry_sand, moist_sand, cemented_sand, clay, unknown };
+
+std::string to_string(MaterialClass c);
+// nullopt for a name that is not a class.
+std::optional<MaterialClass> material_class_from(std::string_view name);
+// The names, comma separated, for messages.
+std::string material_class_names();
+
+// The effective-stress intercept c' (kPa) a material of the class can show,
+// infinite where the class sets no limit (cemented_sand, unknown); with its
+// source in words.
+struct ClassIntercept {
+  double apparent_cohesion_kPa = 0.0;
+  std::string source;
+};
+ClassIntercept apparent_cohesion_limit(MaterialClass c);
+
+// Bolton (1986): the largest phi_peak - phi_cs in triaxial compression
+// (3 I_R with the relative dilatancy index I_R capped at 4), degrees.
+inline constexpr double kLargestPeakExcessDeg = 12.0;
+
+// q_allowed above (kPa) at confining pressure sigma3_kPa for a material of
+// critical-state angle phi_cs_deg; infinite when the class sets no limit.
+double largest_deviator_at_failure_kPa(MaterialClass c, double sigma3_kPa, double phi_cs_deg);
+
+}  // namespace triaxcal::study::diagnosis

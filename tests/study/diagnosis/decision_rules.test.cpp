@@ -1,0 +1,173 @@
+// The decision rules of the diagnosis (decision_rules.hpp) on measured
+// numbers alone: the three answers, a leave-one-out case, an implausible
+// fit, an untested candidate, and the statistics behind them.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+
+#include "study/diagnosis/decision_rules.hpp"
+
+using namespace triaxcal::study::diagnosis;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A small concealed case in numbers: the base model misses an effect; the
+// packing scatter s = 0.05 over 3 tests (30 cells) gives the quantile.
+// `true_effect` modelled brings the misfit to within the scatter and leaves
+// no significant cell; `wrong_effect` gains something real (a knob that
+// absorbs part of the mismatch) but stays above the scatter and leaves the
+// cells where its signature is largest.
+struct Case {
+  double scatter = 0.05;
+  double base_misfit = 0.19;
+  std::vector<double> base_at_seeds{0.185, 0.19, 0.195};
+  double quantile() const { return packing_misfit_quantile(scatter, 30, DecisionRules{}.packing_quantile); }
+
+  CandidateMeasurements modelled(const std::string& name, const std::vector<double>& at_seeds,
+                                 std::vector<std::string> remaining) const {
+    CandidateMeasurements m;
+    m.name = name;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < at_seeds.size(); ++i) {
+      m.paired_gains.push_back(base_at_seeds[i] - at_seeds[i]);
+      sum += at_seeds[i];
+    }
+    m.misfit = sum / static_cast<double>(at_seeds.size());
+    m.aic_change = 30.0 * std::log(m.misfit * m.misfit / (base_misfit * base_misfit)) + 2.0;
+    m.strength = 1.0;
+    m.remaining_cells = std::move(remaining);
+    m.plausibility = CandidateMeasurements::Plausibility{30.0, 2.0, 4, 48.0};
+    return m;
+  }
+  CandidateMeasurements true_effect() const { return modelled("rolling_resistance", {0.040, 0.046, 0.043}, {}); }
+  CandidateMeasurements wrong_effect() const {
+    return modelled("cohesion", {0.112, 0.118, 0.115}, {"q/sigma3 peak at 50 kPa"});
+  }
+
+  DecisionInput input(const std::vector<CandidateMeasurements>& candidates) const {
+    DecisionInput in;
+    in.base_misfit = base_misfit;
+    in.packing_quantile = quantile();
+    in.base_significant_cells = {"q/sigma3 peak at 50 kPa", "eps_v softening at 200 kPa"};
+    for (const auto& c : candidates) in.modelled.push_back({c, judge(c, base_misfit, in.packing_quantile, DecisionRules{})});
+    return in;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("the one-sided t critical value comes from Student's t for the number of seeds", "[diagnosis][rules]") {
+  // Published one-sided 5 % values (any table of Student's t): 1 and 3
+  // degrees of freedom.
+  CHECK(t_critical(2, 0.05) == Approx(6.3138).epsilon(1e-4));
+  CHECK(t_critical(4, 0.05) == Approx(2.3534).epsilon(1e-4));
+  CHECK(t_critical(3, 0.05) == Approx(2.9200).epsilon(1e-4));
+  // Many seeds: the normal quantile 1.645; a stricter level, a larger value.
+  CHECK(t_critical(10000, 0.05) == Approx(1.6449).epsilon(1e-3));
+  CHECK(t_critical(4, 0.01) > t_critical(4, 0.05));
+  CHECK(std::isnan(t_critical(1, 0.05)));
+}
+
+TEST_CASE("the packing quantile is the chi-squared quantile of a misfit over independent cells", "[diagnosis][rules]") {
+  // chi^2_{30, 0.95} = 43.773 (tables): 1.208 s for three tests.
+  CHECK(packing_misfit_quantile(0.05, 30, 0.95) == Approx(0.05 * std::sqrt(43.773 / 30.0)).epsilon(1e-4));
+  // More evidence, a quantile closer to the scatter itself; never below it.
+  CHECK(packing_misfit_quantile(0.05, 300, 0.95) < packing_misfit_quantile(0.05, 30, 0.95));
+  CHECK(packing_misfit_quantile(0.05, 300, 0.95) > 0.05);
+  CHECK(std::isnan(packing_misfit_quantile(-1.0, 30, 0.95)));
+}
+
+TEST_CASE("where a signature is largest: the fewest pieces holding the majority of its energy", "[diagnosis][rules]") {
+  const CurvePiece q50{"q/sigma3", 50.0}, v50{"eps_v", 50.0}, q400{"q/sigma3", 400.0};
+  CHECK(where_largest({{q50, 1.0}, {v50, 8.0}, {q400, 1.0}}, 0.5) == std::vector<CurvePiece>{v50});
+  CHECK(where_largest({{q50, 3.0}, {v50, 4.0}, {q400, 3.0}}, 0.5) == std::vector<CurvePiece>{v50, q50});
+  CHECK(where_largest({{q50, 0.0}}, 0.5).empty());
+}
+
+TEST_CASE("the three answers: none, a name, unexplained", "[diagnosis][rules]") {
+  const Case c;
+  SECTION("none: the base model fits within the packing quantile") {
+    DecisionInput in = c.input({});
+    in.base_misfit = 0.055;  // above the scatter 0.05, within its 95 % quantile
+    const Decision d = decide(in);
+    CHECK(d.missing_physics == kAnswerNone);
+    CHECK(d.remaining_mismatch.empty());
+  }
+  SECTION("a name: the true effect passes every rule; the wrong one gains but does not") {
+    const Decision d = decide(c.input({c.wrong_effect(), c.true_effect()}));
+    CHECK(d.missing_physics == "rolling_resistance");
+    CHECK(d.chosen == 1);
+    const auto wrong = judge(c.wrong_effect(), c.base_misfit, c.quantile(), DecisionRules{});
+    CHECK(wrong.beyond_noise);  // its gain is real ...
+    CHECK_FALSE(wrong.fits_within_scatter);  // ... but it is no explanation
+    CHECK_FALSE(wrong.mismatch_resolved);
+  }
+  SECTION("leave-one-out: the true effect taken out of the candidates is unexplained, never the wrong name") {
+    const Decision d = decide(c.input({c.wrong_effect()}));
+    CHECK(d.missing_physics == kAnswerUnexplained);
+    REQUIRE(d.best_partial == 0);
+    CHECK(d.remaining_mismatch == std::vector<std::string>{"q/sigma3 peak at 50 kPa"});
+    CHECK(d.reason.find("cohesion") != std::string::npos);
+  }
+  SECTION("unexplained with nothing modelled keeps the base's significant cells") {
+    const Decision d = decide(c.input({}));
+    CHECK(d.missing_physics == kAnswerUnexplained);
+    CHECK(d.remaining_mismatch.size() == 2);
+  }
+}
+
+TEST_CASE("an implausible fit is reported and never named", "[diagnosis][rules]") {
+  const Case c;
+  auto knob = c.true_effect();
+  knob.name = "cohesion";
+  knob.plausibility = CandidateMeasurements::Plausibility{180.0, 6.0, 4, 48.3};  // q at 10 kPa of a c' = 40 kPa fit
+  const auto v = judge(knob, c.base_misfit, c.quantile(), DecisionRules{});
+  CHECK(v.fits_within_scatter);
+  CHECK(v.mismatch_resolved);
+  CHECK_FALSE(v.plausible);
+  CHECK(v.implausible.find("180.0") != std::string::npos);
+  CHECK(decide(c.input({knob})).missing_physics == kAnswerUnexplained);
+  // Within the class's largest plus t x sd of one more packing: plausible.
+  knob.plausibility = CandidateMeasurements::Plausibility{48.3 + 2.0 * 6.0, 6.0, 4, 48.3};  // 2 sd < t_{0.95,3} = 2.35 sd
+  CHECK(judge(knob, c.base_misfit, c.quantile(), DecisionRules{}).plausible);
+  knob.plausibility = CandidateMeasurements::Plausibility{48.3 + 2.5 * 6.0, 6.0, 4, 48.3};
+  CHECK_FALSE(judge(knob, c.base_misfit, c.quantile(), DecisionRules{}).plausible);
+  // A class without a limit (unknown, cemented_sand) rules nothing out.
+  knob.plausibility = CandidateMeasurements::Plausibility{180.0, 0.0, 0, kInf};
+  CHECK(decide(c.input({knob})).missing_physics == "cohesion");
+}
+
+TEST_CASE("untested candidates are listed in the answer; unresolved bounds come first", "[diagnosis][rules]") {
+  const Case c;
+  DecisionInput in = c.input({c.wrong_effect()});
+  in.untested = {{"end_restraint", "its probe run failed"}};
+  Decision d = decide(in);
+  CHECK(d.missing_physics == kAnswerUnexplained);
+  CHECK(d.reason.find("end_restraint (its probe run failed)") != std::string::npos);
+  // A name is still given when one qualifies, and says what was not tested.
+  in = c.input({c.true_effect()});
+  in.untested = {{"end_restraint", "its probe run failed"}};
+  d = decide(in);
+  CHECK(d.missing_physics == "rolling_resistance");
+  CHECK(d.reason.find("end_restraint") != std::string::npos);
+  // A base answer on a bound that could be widened is blamed first.
+  in.bounds_unresolved = "material.young_modulus_MPa on a bound";
+  CHECK(decide(in).missing_physics == kAnswerUnexplained);
+  // No packing scatter measured: nothing can be called within it.
+  in.bounds_unresolved.clear();
+  in.packing_quantile = std::numeric_limits<double>::quiet_NaN();
+  CHECK(decide(in).missing_physics == kAnswerUnexplained);
+}
+
+TEST_CASE("a gain the t test cannot tell from packing noise names nothing", "[diagnosis][rules]") {
+  const Case c;
+  // The mean gain is large but one pair goes the other way: t < 2.92.
+  const auto noisy = c.modelled("grain_crushing", {0.02, 0.30, 0.02}, {});
+  const auto v = judge(noisy, c.base_misfit, c.quantile(), DecisionRules{});
+  CHECK(v.t < v.t_needed);
+  CHECK_FALSE(v.beyond_noise);
+  CHECK(decide(c.input({noisy})).missing_physics == kAnswerUnexplained);
+}

@@ -1,0 +1,39 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include "study/diagnosis/material_class.hpp"
+
+using namespace triaxcal::study::diagnosis;
+
+TEST_CASE("material classes: names round-trip, unknown names are refused", "[diagnosis][plausibility]") {
+  for (const auto c : {MaterialClass::saturated_sand, MaterialClass::dry_sand, MaterialClass::moist_sand,
+                       MaterialClass::cemented_sand, MaterialClass::clay, MaterialClass::unknown})
+    CHECK(material_class_from(to_string(c)) == c);
+  CHECK_FALSE(material_class_from("sand").has_value());
+  CHECK(material_class_names().find("saturated_sand") != std::string::npos);
+}
+
+TEST_CASE("the largest deviator at failure a class allows at low pressure", "[diagnosis][plausibility]") {
+  // Passive coefficient in the tan form: N = tan^2(45 deg + phi/2).
+  const auto n_of = [](double phi_deg) {
+    const double t = std::tan((45.0 + phi_deg / 2.0) * std::numbers::pi / 180.0);
+    return t * t;
+  };
+  const double n = n_of(33.0 + kLargestPeakExcessDeg);
+  // Clean sand: phi alone, no intercept.
+  CHECK(largest_deviator_at_failure_kPa(MaterialClass::saturated_sand, 10.0, 33.0) == Approx(10.0 * (n - 1.0)));
+  CHECK(largest_deviator_at_failure_kPa(MaterialClass::dry_sand, 10.0, 33.0) == Approx(10.0 * (n - 1.0)));
+  // Moist sand: the suction intercept on top.
+  const double c = apparent_cohesion_limit(MaterialClass::moist_sand).apparent_cohesion_kPa;
+  CHECK(c > 0.0);
+  CHECK(largest_deviator_at_failure_kPa(MaterialClass::moist_sand, 10.0, 33.0) ==
+        Approx(10.0 * (n - 1.0) + 2.0 * c * std::sqrt(n)));
+  // No limit where the class sets none.
+  CHECK(std::isinf(largest_deviator_at_failure_kPa(MaterialClass::cemented_sand, 10.0, 33.0)));
+  CHECK(std::isinf(largest_deviator_at_failure_kPa(MaterialClass::unknown, 10.0, 33.0)));
+  // Each class's limit has a source.
+  for (const auto k : {MaterialClass::saturated_sand, MaterialClass::moist_sand, MaterialClass::clay})
+    CHECK_FALSE(apparent_cohesion_limit(k).source.empty());
+}
