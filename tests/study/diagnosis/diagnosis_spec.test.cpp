@@ -13,7 +13,9 @@ using namespace triaxcal::study;
 
 namespace {
 Design design_with(const std::string& diagnosis_section) {
-  return design_from_text(fmt::format("[study]\nname = \"d\"\nkind = \"diagnose\"\nseeds = [1]\n{}", diagnosis_section),
+  return design_from_text(fmt::format("[study]\nname = \"d\"\nkind = \"diagnose\"\nseeds = [1]\n"
+                                      "[base.specimen]\npsd = [[0.25, 0.0], [0.5, 1.0]]\n{}",
+                                      diagnosis_section),
                           "d.toml");
 }
 }  // namespace
