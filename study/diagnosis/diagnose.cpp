@@ -657,8 +657,12 @@ class Driver {
       rc.aic_change = m.aic_change;
       m.strength = strength_of(c, res.best);
       mismatch_left(map_of(res, false), rc, m);
-      // Rule c costs DEM runs: measured only when the rest passed.
-      if (judge(m, m0, r_.packing_quantile, spec_.rules).failed.empty()) {
+      // Rule c costs DEM runs: measured only when the rest passed (judge()
+      // lists a missing plausibility as a failure, so the other rules are
+      // read one by one here).
+      const auto before_plausibility = judge(m, m0, r_.packing_quantile, spec_.rules);
+      if (before_plausibility.beyond_noise && before_plausibility.fits_within_scatter &&
+          before_plausibility.mismatch_resolved && before_plausibility.aic_better) {
         std::string why;
         m.plausibility = plausibility(sc, res.best, why);
         if (!m.plausibility) {
