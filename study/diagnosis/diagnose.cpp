@@ -562,7 +562,7 @@ class Driver {
     t.held_out = false;
     low.targets = {t};
     calibration::DbEvaluator ev(d_, low, db_, ex_, o_.runner, d_.name);
-    const auto e = ev.evaluate({fitted}, {0}, seeds, "plausibility").front();
+    const auto e = ev.evaluate({fitted}, {0}, seeds, "plausibility", calibration::Fidelity::high).front();
     r_.runs_used += e.new_runs;
     std::vector<double> q;
     for (const auto& run : e.runs)
