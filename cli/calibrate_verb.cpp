@@ -39,6 +39,7 @@ struct CalibrateArgs {
   std::string mode;
   int jobs = 0;
   int budget = 0;
+  std::vector<double> holdout_kPa;  // replaces calibration.holdout_kPa when given
   bool dry_run = false;
   bool measure_throughput = false;
   std::vector<std::string> evaluate;  // key=value of every free parameter: misfit of that point only
@@ -106,6 +107,7 @@ void run(const CalibrateArgs& a) {
   if (a.mode == "direct") spec.mode = study::calibration::Mode::direct;
   if (a.mode == "surrogate") spec.mode = study::calibration::Mode::surrogate;
   if (a.budget > 0) spec.budget_runs = a.budget;
+  if (!a.holdout_kPa.empty()) study::calibration::hold_out_pressures(spec, a.holdout_kPa);
   const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
   if (a.dry_run) {
@@ -206,6 +208,9 @@ void add_calibrate_verb(CLI::App& app) {
   verb->add_option("--mode", args->mode, "surrogate (default) or direct (NLopt drives DEM runs)")
       ->check(CLI::IsMember({"surrogate", "direct"}));
   verb->add_option("--budget", args->budget, "override calibration.budget_runs")->check(CLI::Range(1, 1000000));
+  verb->add_option("--holdout", args->holdout_kPa,
+                   "override calibration.holdout_kPa: fit the other tests and predict these (kPa, comma-separated)")
+      ->delimiter(',');
   verb->add_flag("--dry-run", args->dry_run,
                  "print the plan and its cost, run nothing: at most budget_runs x the cost of a run, in"
                  " particle-timesteps and wall time, from the protocol and the engine's throughput measured on this"

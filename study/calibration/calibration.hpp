@@ -190,6 +190,12 @@ struct CalibrationSpec {
 // pressure no recording has, an objective of curves with targets only.
 CalibrationSpec read_calibration_spec(const Design& design);
 
+// Replaces the design's holdout_kPa (`calibrate --holdout`): the tests at
+// these pressures are held out, the others fitted. Throws
+// engine::InputError for a pressure no test has, or when no test is left
+// to fit.
+void hold_out_pressures(CalibrationSpec& spec, const std::vector<double>& pressures_kPa);
+
 // The complete inputs of one DEM run: the base spec with the settings, the
 // free values (key units, in spec.free order), the target's pressure,
 // porosity, specimen shape and size and measurement, and the seed; at low

@@ -462,6 +462,22 @@ class CalibrationReader {
 
 CalibrationSpec read_calibration_spec(const Design& design) { return CalibrationReader(design).read(); }
 
+void hold_out_pressures(CalibrationSpec& spec, const std::vector<double>& pressures_kPa) {
+  const auto same = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b)); };
+  for (double p : pressures_kPa)
+    if (std::none_of(spec.targets.begin(), spec.targets.end(),
+                     [&](const Target& t) { return same(t.confining_pressure_kPa, p); })) {
+      std::string have;
+      for (const auto& t : spec.targets) have += fmt::format("{}{:g}", have.empty() ? "" : ", ", t.confining_pressure_kPa);
+      throw engine::InputError(fmt::format("--holdout {:g}: no test at that confining pressure (the tests: {} kPa)", p, have));
+    }
+  for (auto& t : spec.targets)
+    t.held_out = std::any_of(pressures_kPa.begin(), pressures_kPa.end(),
+                             [&](double p) { return same(t.confining_pressure_kPa, p); });
+  if (std::all_of(spec.targets.begin(), spec.targets.end(), [](const Target& t) { return t.held_out; }))
+    throw engine::InputError("--holdout leaves no test to fit");
+}
+
 engine::TriaxialSpec spec_for(const Design& design, const CalibrationSpec& spec, const Target& target,
                               const std::vector<double>& values, std::uint64_t seed, Fidelity fidelity) {
   engine::TriaxialSpec s = design.base;

@@ -129,3 +129,15 @@ TEST_CASE("low_fidelity_particles is read, and refused where it cannot explore",
   CHECK_THROWS_WITH(calibration::read_calibration_spec(design_with(kFriction, "low_fidelity_particles = 2.5")),
                     Contains("calibration.low_fidelity_particles") && Contains("must be an integer"));
 }
+
+TEST_CASE("--holdout replaces the design's held-out tests, refusing pressures no test has", "[calibration]") {
+  auto spec = calibration::read_calibration_spec(design_with(kFriction, "holdout_kPa = [100]"));
+  REQUIRE(spec.targets.size() == 2);
+  CHECK(spec.targets[0].held_out);
+  calibration::hold_out_pressures(spec, {300.0});
+  CHECK_FALSE(spec.targets[0].held_out);
+  CHECK(spec.targets[1].held_out);
+  CHECK_THROWS_WITH(calibration::hold_out_pressures(spec, {250.0}),
+                    Contains("--holdout 250: no test") && Contains("100, 300 kPa"));
+  CHECK_THROWS_WITH(calibration::hold_out_pressures(spec, {100.0, 300.0}), Contains("leaves no test to fit"));
+}
