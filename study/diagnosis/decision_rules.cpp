@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/distributions/normal.hpp>
 #include <boost/math/distributions/students_t.hpp>
 
 namespace triaxcal::study::diagnosis {
@@ -32,6 +33,12 @@ double t_critical(int pairs, double significance) {
   if (pairs < 2 || !(significance > 0.0 && significance < 1.0)) return kNaN;
   const boost::math::students_t dist(static_cast<double>(pairs - 1));
   return boost::math::quantile(boost::math::complement(dist, significance));
+}
+
+double family_wise_multiplier(int cells, double significance) {
+  if (cells < 1 || !(significance > 0.0 && significance < 1.0)) return kNaN;
+  const boost::math::normal standard;
+  return boost::math::quantile(boost::math::complement(standard, significance / (2.0 * cells)));
 }
 
 double packing_misfit_quantile(double replicate_scatter, int independent_cells, double quantile) {

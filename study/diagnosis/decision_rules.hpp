@@ -64,6 +64,18 @@ struct DecisionRules {
 // 3 pairs at 5 %. NaN with fewer than 2 pairs.
 double t_critical(int pairs, double significance);
 
+// Rule b asks that NO cell of a candidate's mismatch map be significant
+// where its signature is largest, and none newly: a question about the
+// whole map, not about one cell. At the map's own two standard deviations
+// per cell (mismatch_map.hpp, about 5 % two-sided each), a model that
+// lacks nothing fails it with 30 cells 1 - 0.95^30 = 79 % of the time. So
+// a cell counts for rule b beyond z standard deviations with the
+// Bonferroni level over the map's cells:
+//   z = Phi^-1(1 - significance / (2 cells))   (Boost.Math normal)
+// 3.14 for 30 cells at 5 %: the chance that any cell of a fitting model's
+// map counts is then at most `significance`. NaN for cells < 1.
+double family_wise_multiplier(int cells, double significance);
+
 // The `quantile` of the misfit between two packings of the same model,
 // from s, the RMS of such misfits (the replicate scatter), and the number
 // of independent pieces of evidence the misfit averages over (the mismatch

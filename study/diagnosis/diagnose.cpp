@@ -502,12 +502,14 @@ class Driver {
     return strength;
   }
 
-  // Rule b's measurements: the significant cells of the candidate's map on
-  // the pieces where its signature is largest, and those significant in
-  // its map but not in the base's.
+  // Rule b's measurements: the cells of the candidate's map beyond the
+  // family-wise multiplier (decision_rules.hpp: the map is one question) on
+  // the pieces where its signature is largest, and those beyond it that
+  // were not significant in the base's map.
   void mismatch_left(const MismatchMap& after, const RankedCandidate& rc, CandidateMeasurements& m) const {
+    const double z = family_wise_multiplier(static_cast<int>(after.cells.size()), spec_.rules.significance);
     for (const auto& c : after.cells) {
-      if (!c.significant) continue;
+      if (!std::isfinite(z) || !beyond(c, z)) continue;
       const CurvePiece piece{c.curve, c.confining_pressure_kPa};
       if (std::find(rc.signature_where.begin(), rc.signature_where.end(), piece) != rc.signature_where.end())
         m.remaining_cells.push_back(cell_name(c));

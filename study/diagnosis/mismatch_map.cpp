@@ -118,6 +118,13 @@ double significance_threshold(const MismatchCell& c) {
   return 2.0 * std::sqrt(s2 + c.noise_floor * c.noise_floor);
 }
 
+bool beyond(const MismatchCell& c, double multiplier) {
+  // A hair above zero so that a curve compared with itself is never beyond
+  // through rounding.
+  const double threshold = std::max(0.5 * multiplier * significance_threshold(c), 1e-12);
+  return std::abs(c.bias) > threshold || c.rmse > threshold;
+}
+
 double bias_ratio(const MismatchCell& c) {
   const double t = significance_threshold(c);
   if (t > 0.0) return c.bias / t;
@@ -191,10 +198,7 @@ MismatchMap mismatch_map(const std::vector<MismatchInput>& tests) {
         cell.rmse = std::sqrt(sum_d2 / points);
         cell.scatter = sims.size() > 1 ? std::sqrt(sum_var / points) : kNaN;
         cell.noise_floor = noise_floor(rec, residuals, cell.strain_from, cell.strain_to);
-        // A hair above zero so that a curve compared with itself is never
-        // significant through rounding.
-        const double threshold = std::max(significance_threshold(cell), 1e-12);
-        cell.significant = std::abs(cell.bias) > threshold || cell.rmse > threshold;
+        cell.significant = beyond(cell, 2.0);
         map.cells.push_back(cell);
       }
     }

@@ -98,6 +98,11 @@ MismatchMap mismatch_map(const std::vector<MismatchInput>& tests);
 // The significance threshold T of a cell (header), and bias / T: the
 // colour of the heat map; |bias_ratio| > 1 means the bias is significant.
 double significance_threshold(const MismatchCell& cell);
+// Whether |bias| or rmse exceeds `multiplier` times the cell's standard
+// deviation sqrt(scatter^2 + noise_floor^2) (significant is this at 2;
+// rule b of the diagnosis asks at its family-wise multiplier,
+// decision_rules.hpp).
+bool beyond(const MismatchCell& cell, double multiplier);
 double bias_ratio(const MismatchCell& cell);
 
 // Tables of the map: the cells, then the responses (Markdown); CSV forms

@@ -80,6 +80,16 @@ TEST_CASE("the packing quantile is the chi-squared quantile of a misfit over ind
   CHECK(std::isnan(packing_misfit_quantile(-1.0, 30, 0.95)));
 }
 
+TEST_CASE("rule b asks the map one family-wise question, not one per cell", "[diagnosis][rules]") {
+  // Bonferroni over the cells: one cell at 5 % two-sided is 1.96 sd; 30
+  // cells 3.14 sd, so a fitting model's 30-cell map clears rule b 95 % of
+  // the time instead of 0.95^30 = 21 %.
+  CHECK(family_wise_multiplier(1, 0.05) == Approx(1.95996).epsilon(1e-4));
+  CHECK(family_wise_multiplier(30, 0.05) == Approx(3.1440).epsilon(1e-3));
+  CHECK(family_wise_multiplier(60, 0.05) > family_wise_multiplier(30, 0.05));
+  CHECK(std::isnan(family_wise_multiplier(0, 0.05)));
+}
+
 TEST_CASE("where a signature is largest: the fewest pieces holding the majority of its energy", "[diagnosis][rules]") {
   const CurvePiece q50{"q/sigma3", 50.0}, v50{"eps_v", 50.0}, q400{"q/sigma3", 400.0};
   CHECK(where_largest({{q50, 1.0}, {v50, 8.0}, {q400, 1.0}}, 0.5) == std::vector<CurvePiece>{v50});

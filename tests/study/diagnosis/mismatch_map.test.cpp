@@ -211,3 +211,18 @@ TEST_CASE("mismatch map: one replicate, several tests, and bad input", "[diagnos
   broken.volumetric_strain.pop_back();
   CHECK_THROWS_AS(study::diagnosis::mismatch_map({{kSigma3, rec, {broken}}}), engine::InputError);
 }
+
+TEST_CASE("mismatch map: a cell is beyond a multiplier of its standard deviation, significant at 2", "[diagnosis][mismatch]") {
+  MismatchCell c;
+  c.scatter = 0.03;
+  c.noise_floor = 0.04;  // sd 0.05
+  c.bias = 0.12;
+  c.rmse = 0.13;
+  CHECK(beyond(c, 2.0));
+  CHECK_FALSE(beyond(c, 3.14));  // rmse 2.6 sd
+  c.rmse = 0.16;                 // 3.2 sd: the rmse alone makes it
+  CHECK(beyond(c, 3.14));
+  c.scatter = std::numeric_limits<double>::quiet_NaN();  // one replicate: the noise floor alone
+  c.rmse = 0.13;
+  CHECK(beyond(c, 3.14));  // 3.25 noise floors
+}
