@@ -326,6 +326,46 @@ void draw_convergence(Figures& figs, const json& history) {
                 (positive ? "set logscale y\n" : "") + "set offsets graph 0.02, graph 0.02, 0, 0\nplot " + cmd + "\n");
 }
 
+// What the searched box reaches (calibration.json reach): each response's
+// range over the verified points, and its difference between the lowest
+// and highest fitted pressure, against the recordings, with one run's
+// packing scatter as the error bar.
+std::string with_error(double v, double sd) {
+  if (!std::isfinite(v)) return "n/a";
+  return std::isfinite(sd) ? fmt::format("{} ± {}", fmt_num(v, 4), fmt_num(sd, 2)) : fmt_num(v, 4);
+}
+
+std::string reach_text(const json& j, TableWriter& table) {
+  const json& reach = member(j, "reach");
+  if (!reach.is_object()) return {};
+  std::string md = "### What the searched box reaches\n\n";
+  md += "Over the points verified on the design's specimens: the lowest and highest value each response took, "
+        "and at the answer with one run's packing scatter (± one standard deviation over the answer's seeds), "
+        "against the recording. A recorded value outside the reached range by more than the scatter is one the "
+        "model cannot reach inside these bounds.\n\n";
+  Table t{"calibration_reach", "What the verified points reach, per response and pressure",
+          {"response", "pressure (kPa)", "lowest", "highest", "at the answer", "recorded", "points"},
+          {},
+          {false, true, true, true, true, true, true}};
+  for (const auto& x : member(reach, "responses"))
+    t.rows.push_back({text(x, "response"), kpa(num(x, "confining_pressure_kPa")), fmt_num(num(x, "lowest"), 4),
+                      fmt_num(num(x, "highest"), 4), with_error(num(x, "at_answer"), num(x, "run_scatter")),
+                      fmt_num(num(x, "recorded"), 4), fmt::format("{}", integer(x, "points"))});
+  if (!t.rows.empty()) md += table(t);
+  Table d{"calibration_reach_differences",
+          "The difference of each response between the lowest and highest fitted pressure, r(low) - r(high): the "
+          "largest and smallest over the verified points, at the answer, and recorded",
+          {"response", "low (kPa)", "high (kPa)", "largest", "smallest", "at the answer", "recorded", "points"},
+          {},
+          {false, true, true, true, true, true, true, true}};
+  for (const auto& x : member(reach, "differences"))
+    d.rows.push_back({text(x, "response"), kpa(num(x, "low_kPa")), kpa(num(x, "high_kPa")), fmt_num(num(x, "largest"), 4),
+                      fmt_num(num(x, "smallest"), 4), with_error(num(x, "at_answer"), num(x, "run_scatter")),
+                      fmt_num(num(x, "recorded"), 4), fmt::format("{}", integer(x, "points"))});
+  if (!d.rows.empty()) md += table(d);
+  return md;
+}
+
 // The answer on its bounds (calibration.json on_bound, bound_extensions):
 // which parameters the bounds hold, and every bound the calibration widened.
 std::string bounds_text(const json& j) {
@@ -497,6 +537,8 @@ std::string calibration_section(const results_db::ResultsDb& db, const std::stri
     }
     md += t.rows.empty() ? std::string("No responses stored.\n\n") : table(t);
   }
+
+  md += reach_text(j, table);
 
   // The valley.
   md += "### The valley of near-equivalent parameter sets\n\n";

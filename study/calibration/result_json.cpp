@@ -9,6 +9,7 @@
 #include <set>
 
 #include "study/calibration/calibration.hpp"
+#include "study/calibration/reach.hpp"
 #include "study/calibration/specimen_size.hpp"
 #include "study/json_number.hpp"
 
@@ -227,6 +228,35 @@ std::string result_json(const CalibrationSpec& spec, const CalibrationResult& r)
                     {"runs", runs}});
   }
   j["history"] = hist;
+  // What the searched box reaches (reach.hpp): the evidence where the fit falls short.
+  const Reach reach = reach_of(spec, r);
+  json reach_responses = json::array(), reach_differences = json::array();
+  for (const auto& x : reach.responses)
+    reach_responses.push_back({{"response", x.response},
+                               {"confining_pressure_kPa", x.confining_pressure_kPa},
+                               {"lowest", number_or_null(x.lowest)},
+                               {"highest", number_or_null(x.highest)},
+                               {"at_answer", number_or_null(x.at_answer)},
+                               {"recorded", number_or_null(x.recorded)},
+                               {"run_scatter", number_or_null(x.run_scatter)},
+                               {"points", x.points}});
+  for (const auto& x : reach.differences)
+    reach_differences.push_back({{"response", x.response},
+                                 {"low_kPa", x.low_kPa},
+                                 {"high_kPa", x.high_kPa},
+                                 {"largest", number_or_null(x.largest)},
+                                 {"largest_at", x.largest_at},
+                                 {"smallest", number_or_null(x.smallest)},
+                                 {"at_answer", number_or_null(x.at_answer)},
+                                 {"recorded", number_or_null(x.recorded)},
+                                 {"run_scatter", number_or_null(x.run_scatter)},
+                                 {"points", x.points}});
+  j["reach"] = {{"responses", reach_responses},
+                {"differences", reach_differences},
+                {"definition",
+                 "over the points verified on the design's specimens: each response's range per fitted pressure and "
+                 "the range of its difference between the lowest and the highest fitted pressure; run_scatter is one "
+                 "run's standard deviation at the answer, from its seeds (the error bar)"}};
   j["notes"] = r.notes;
   return j.dump(2) + "\n";
 }
