@@ -191,3 +191,23 @@ TEST_CASE("the plan prints what a run costs at E's bounds and at the physical li
   CHECK_THAT(text, Catch::Matchers::Contains("material.young_modulus_MPa [25, 400] MPa: a run costs"));
   CHECK_THAT(text, Catch::Matchers::Contains("extend_bounds may widen the upper bound to 95000 MPa"));
 }
+
+TEST_CASE("a multi-fidelity plan runs its space-filling points on the small specimens first", "[calibration][cost][fidelity]") {
+  // One free parameter: 4 (k + 1) = 8 space-filling points, 16 runs, fewer
+  // than half of the 40 - 2 replicate runs' 19 points.
+  const Design design = design_with(R"("material.sliding_friction" = [0.2, 0.8])", 40, "low_fidelity_particles = 100");
+  const auto spec = calibration::read_calibration_spec(design);
+  auto db = results_db::ResultsDb::open(":memory:");
+  const auto plan = calibration::plan_calibration(design, spec, db);
+  REQUIRE(plan.runs.size() == 40);
+  CHECK(plan.low_fidelity_runs == 16);
+  for (std::size_t i = 0; i < plan.runs.size(); ++i) CHECK(plan.runs[i].particles == (i < 16 ? 100 : 300));
+  CHECK(plan.runs.front().particle_steps() < 0.5 * plan.runs.back().particle_steps());
+  const std::string text = calibration::calibration_plan_text(design, spec, plan, std::nullopt, 2);
+  CHECK_THAT(text, Catch::Matchers::Contains("multi-fidelity: the first 16 runs (8 space-filling points) on specimens of "
+                                             "100 particles"));
+  // A budget that leaves few points: the small specimens take at most half.
+  const Design tight = design_with(R"("material.sliding_friction" = [0.2, 0.8])", 10, "low_fidelity_particles = 100");
+  const auto tight_plan = calibration::plan_calibration(tight, calibration::read_calibration_spec(tight), db);
+  CHECK(tight_plan.low_fidelity_runs == 4);  // (10 - 2) runs = 4 points left, 2 of them small
+}
