@@ -35,10 +35,12 @@ double t_critical(int pairs, double significance) {
   return boost::math::quantile(boost::math::complement(dist, significance));
 }
 
-double family_wise_multiplier(int cells, double significance) {
+double family_wise_multiplier(int cells, double significance, int degrees_of_freedom) {
   if (cells < 1 || !(significance > 0.0 && significance < 1.0)) return kNaN;
-  const boost::math::normal standard;
-  return boost::math::quantile(boost::math::complement(standard, significance / (2.0 * cells)));
+  const double tail = significance / (2.0 * cells);
+  if (degrees_of_freedom < 1) return boost::math::quantile(boost::math::complement(boost::math::normal(), tail));
+  const boost::math::students_t dist(static_cast<double>(degrees_of_freedom));
+  return boost::math::quantile(boost::math::complement(dist, tail));
 }
 
 double packing_misfit_quantile(double replicate_scatter, int independent_cells, double quantile) {

@@ -68,13 +68,17 @@ double t_critical(int pairs, double significance);
 // where its signature is largest, and none newly: a question about the
 // whole map, not about one cell. At the map's own two standard deviations
 // per cell (mismatch_map.hpp, about 5 % two-sided each), a model that
-// lacks nothing fails it with 30 cells 1 - 0.95^30 = 79 % of the time. So
-// a cell counts for rule b beyond z standard deviations with the
+// lacks nothing fails it with 30 cells 1 - 0.95^30 = 79 % of the time; and
+// a scatter estimated from a handful of seeds is itself uncertain. So a
+// cell counts for rule b when its statistic (mismatch_map.hpp cell_test,
+// Student's t with the replicates' degrees of freedom) exceeds the
 // Bonferroni level over the map's cells:
-//   z = Phi^-1(1 - significance / (2 cells))   (Boost.Math normal)
-// 3.14 for 30 cells at 5 %: the chance that any cell of a fitting model's
-// map counts is then at most `significance`. NaN for cells < 1.
-double family_wise_multiplier(int cells, double significance);
+//   z = t^-1_df(1 - significance / (2 cells))   (Boost.Math students_t;
+//       the normal quantile for df = 0, a scatter not estimated)
+// 3.14 for 30 cells at 5 % with a known scatter, 5.40 with 6 degrees of
+// freedom: the chance that any cell of a fitting model's map counts is
+// then at most `significance`. NaN for cells < 1.
+double family_wise_multiplier(int cells, double significance, int degrees_of_freedom = 0);
 
 // The `quantile` of the misfit between two packings of the same model,
 // from s, the RMS of such misfits (the replicate scatter), and the number

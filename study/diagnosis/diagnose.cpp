@@ -503,13 +503,19 @@ class Driver {
   }
 
   // Rule b's measurements: the cells of the candidate's map beyond the
-  // family-wise multiplier (decision_rules.hpp: the map is one question) on
-  // the pieces where its signature is largest, and those beyond it that
-  // were not significant in the base's map.
+  // family-wise multiplier (decision_rules.hpp: the map is one question;
+  // the scatter pooled with the base map's cell, mismatch_map.hpp
+  // cell_test) on the pieces where its signature is largest, and those
+  // beyond it that were not significant in the base's map.
   void mismatch_left(const MismatchMap& after, const RankedCandidate& rc, CandidateMeasurements& m) const {
-    const double z = family_wise_multiplier(static_cast<int>(after.cells.size()), spec_.rules.significance);
+    const int cells = static_cast<int>(after.cells.size());
     for (const auto& c : after.cells) {
-      if (!std::isfinite(z) || !beyond(c, z)) continue;
+      const auto base = std::find_if(r_.mismatch.cells.begin(), r_.mismatch.cells.end(), [&](const MismatchCell& b) {
+        return b.curve == c.curve && b.range == c.range && b.confining_pressure_kPa == c.confining_pressure_kPa;
+      });
+      const CellTest test = cell_test(c, base == r_.mismatch.cells.end() ? nullptr : &*base);
+      const double z = family_wise_multiplier(cells, spec_.rules.significance, test.degrees_of_freedom);
+      if (!std::isfinite(z) || !(test.statistic > z)) continue;
       const CurvePiece piece{c.curve, c.confining_pressure_kPa};
       if (std::find(rc.signature_where.begin(), rc.signature_where.end(), piece) != rc.signature_where.end())
         m.remaining_cells.push_back(cell_name(c));

@@ -125,6 +125,25 @@ bool beyond(const MismatchCell& c, double multiplier) {
   return std::abs(c.bias) > threshold || c.rmse > threshold;
 }
 
+CellTest cell_test(const MismatchCell& candidate, const MismatchCell* base) {
+  CellTest t;
+  double ss = 0.0;  // sum of (n - 1) s^2 over the maps with a scatter
+  const auto add = [&](const MismatchCell& c) {
+    if (c.replicates < 2 || !std::isfinite(c.scatter)) return;
+    ss += (c.replicates - 1) * c.scatter * c.scatter;
+    t.degrees_of_freedom += c.replicates - 1;
+  };
+  add(candidate);
+  if (base != nullptr) add(*base);
+  const double s2 = t.degrees_of_freedom > 0 ? ss / t.degrees_of_freedom : 0.0;
+  const double n = std::max(1, candidate.replicates);
+  const double sd = std::sqrt(s2 * (1.0 + 1.0 / n) + candidate.noise_floor * candidate.noise_floor);
+  const double d = std::max(std::abs(candidate.bias), candidate.rmse);
+  // A hair above zero so that a curve compared with itself gives 0.
+  t.statistic = d <= 1e-12 ? 0.0 : sd > 0.0 ? d / sd : std::numeric_limits<double>::infinity();
+  return t;
+}
+
 double bias_ratio(const MismatchCell& c) {
   const double t = significance_threshold(c);
   if (t > 0.0) return c.bias / t;
@@ -194,6 +213,7 @@ MismatchMap mismatch_map(const std::vector<MismatchInput>& tests) {
         }
         if (points < 3) continue;
         cell.points = points;
+        cell.replicates = static_cast<int>(sims.size());
         cell.bias = sum_d / points;
         cell.rmse = std::sqrt(sum_d2 / points);
         cell.scatter = sims.size() > 1 ? std::sqrt(sum_var / points) : kNaN;

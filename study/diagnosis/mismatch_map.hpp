@@ -71,6 +71,7 @@ struct MismatchCell {
   std::string range;          // small_strain | pre_peak | peak | softening | critical_state
   double strain_from = 0.0, strain_to = 0.0;  // axial strain bounds of the range
   int points = 0;             // grid points inside
+  int replicates = 0;         // simulated curves (seeds) the mean and scatter come from
   double bias = 0.0;          // mean(sim - rec) over the range (curve units)
   double rmse = 0.0;
   double scatter = 0.0;       // replicate scatter (NaN with 1 replicate)
@@ -103,6 +104,20 @@ double significance_threshold(const MismatchCell& cell);
 // rule b of the diagnosis asks at its family-wise multiplier,
 // decision_rules.hpp).
 bool beyond(const MismatchCell& cell, double multiplier);
+
+// Rule b's test of one cell of a candidate's map (decision_rules.hpp). The
+// difference d = mean of n replicates - recording (one packing itself) has
+// variance s^2 (1 + 1/n) + noise_floor^2; s^2 is each map's replicate
+// variance, pooled with the base map's same cell (curve, range, pressure)
+// when given, since both estimate the packing scatter of one specimen
+// size: s^2 = ((n_c - 1) s_c^2 + (n_b - 1) s_b^2) / (n_c + n_b - 2). The
+// statistic max(|bias|, rmse) / sd is Student's t with that many degrees
+// of freedom (0: no replicate scatter, the noise floor alone, normal).
+struct CellTest {
+  double statistic = 0.0;
+  int degrees_of_freedom = 0;
+};
+CellTest cell_test(const MismatchCell& candidate, const MismatchCell* base);
 double bias_ratio(const MismatchCell& cell);
 
 // Tables of the map: the cells, then the responses (Markdown); CSV forms

@@ -88,6 +88,12 @@ TEST_CASE("rule b asks the map one family-wise question, not one per cell", "[di
   CHECK(family_wise_multiplier(30, 0.05) == Approx(3.1440).epsilon(1e-3));
   CHECK(family_wise_multiplier(60, 0.05) > family_wise_multiplier(30, 0.05));
   CHECK(std::isnan(family_wise_multiplier(0, 0.05)));
+  // A scatter from a few seeds is uncertain: Student's t, wider the fewer
+  // the degrees of freedom, the normal's in the limit.
+  CHECK(family_wise_multiplier(30, 0.05, 6) > family_wise_multiplier(30, 0.05, 18));
+  CHECK(family_wise_multiplier(30, 0.05, 18) > family_wise_multiplier(30, 0.05));
+  CHECK(family_wise_multiplier(30, 0.05, 100000) == Approx(family_wise_multiplier(30, 0.05)).epsilon(1e-3));
+  CHECK(family_wise_multiplier(30, 0.05, 6) == Approx(5.398).epsilon(1e-3));
 }
 
 TEST_CASE("where a signature is largest: the fewest pieces holding the majority of its energy", "[diagnosis][rules]") {

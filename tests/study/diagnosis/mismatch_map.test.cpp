@@ -226,3 +226,31 @@ TEST_CASE("mismatch map: a cell is beyond a multiplier of its standard deviation
   c.rmse = 0.13;
   CHECK(beyond(c, 3.14));  // 3.25 noise floors
 }
+
+TEST_CASE("mismatch map: rule b's cell test pools the replicate scatter with the base map's cell", "[diagnosis][mismatch]") {
+  MismatchCell candidate;
+  candidate.replicates = 4;  // 3 degrees of freedom
+  candidate.scatter = 0.02;
+  candidate.noise_floor = 0.0;
+  candidate.bias = 0.05;
+  candidate.rmse = 0.06;
+  MismatchCell base = candidate;
+  base.scatter = 0.04;
+  const auto alone = study::diagnosis::cell_test(candidate, nullptr);
+  CHECK(alone.degrees_of_freedom == 3);
+  // sd = s sqrt(1 + 1/n): the mean of 4 replicates against one recorded packing.
+  CHECK(alone.statistic == Approx(0.06 / (0.02 * std::sqrt(1.25))));
+  const auto pooled = study::diagnosis::cell_test(candidate, &base);
+  CHECK(pooled.degrees_of_freedom == 6);
+  const double s = std::sqrt((3 * 0.02 * 0.02 + 3 * 0.04 * 0.04) / 6.0);
+  CHECK(pooled.statistic == Approx(0.06 / (s * std::sqrt(1.25))));
+  // One replicate: no scatter, the noise floor alone (normal quantile).
+  MismatchCell single;
+  single.replicates = 1;
+  single.scatter = std::numeric_limits<double>::quiet_NaN();
+  single.noise_floor = 0.01;
+  single.rmse = 0.03;
+  const auto t = study::diagnosis::cell_test(single, nullptr);
+  CHECK(t.degrees_of_freedom == 0);
+  CHECK(t.statistic == Approx(3.0));
+}
