@@ -40,12 +40,8 @@ jobs=2
 [[ "${1:-}" == "--jobs" ]] && jobs="$2"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-if [ -n "${TRIAXCAL_EXE:-}" ]; then
-  cp "$TRIAXCAL_EXE" "$work/triaxcal"
-else
-  bash "$root/scripts/build.sh" >/dev/null
-  cp "$root/build/cli/triaxcal" "$work/triaxcal"
-fi
+source "$here/triaxcal_exe.sh"
+copy_triaxcal "$work/triaxcal"
 exe="$work/triaxcal"
 mkdir -p "$here/results"
 

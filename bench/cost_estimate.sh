@@ -42,12 +42,8 @@ while [ $# -gt 0 ]; do
 done
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-if [ -n "${TRIAXCAL_EXE:-}" ]; then
-  cp "$TRIAXCAL_EXE" "$work/triaxcal"
-else
-  bash "$root/scripts/build.sh" >/dev/null
-  cp "$root/build/cli/triaxcal" "$work/triaxcal"
-fi
+source "$here/triaxcal_exe.sh"
+copy_triaxcal "$work/triaxcal"
 exe="$work/triaxcal"
 export XDG_CACHE_HOME="$work/cache"
 # timed TIME_FILE ERR_FILE CMD...: runs CMD (its stderr to ERR_FILE),
