@@ -35,7 +35,6 @@
 #            multi_over_single=A,B (the ratio per truth; "none" where a search did not reach its tolerance)
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
-root="$(dirname "$here")"
 jobs=2
 [[ "${1:-}" == "--jobs" ]] && jobs="$2"
 work="$(mktemp -d)"
