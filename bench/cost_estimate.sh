@@ -30,7 +30,6 @@
 # Last line: study_error_percent=X calibration_error_percent=Y
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
-root="$(dirname "$here")"
 jobs=1
 mode=compare
 while [ $# -gt 0 ]; do
