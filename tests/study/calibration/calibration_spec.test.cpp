@@ -130,7 +130,7 @@ TEST_CASE("low_fidelity_particles is read, and refused where it cannot explore",
                     Contains("calibration.low_fidelity_particles") && Contains("must be an integer"));
 }
 
-TEST_CASE("--holdout replaces the design's held-out tests, refusing pressures no test has", "[calibration]") {
+TEST_CASE("calibrate --holdout replaces the design's held-out tests, refusing pressures no test has", "[calibration]") {
   auto spec = calibration::read_calibration_spec(design_with(kFriction, "holdout_kPa = [100]"));
   REQUIRE(spec.targets.size() == 2);
   CHECK(spec.targets[0].held_out);
