@@ -1,14 +1,14 @@
 # regenerate with: gnuplot calibration_convergence.gp (writes calibration_convergence.svg and calibration_convergence.png)
 set terminal svg size 640,480 enhanced font 'Sans,11' background '#ffffff'
-set output '/tmp/dobrany/calibration/figures/calibration_convergence.svg.tmp-17932'
+set output '/work/runs/dobrany_joint/figures/calibration_convergence.svg.tmp-17286'
 set grid
 set key top right
 set xlabel 'evaluation'
 set ylabel 'misfit'
 set logscale y
 set offsets graph 0.02, graph 0.02, 0, 0
-plot '/tmp/dobrany/calibration/figures/calibration_convergence.dat' index 0 using 1:2 with points pt 7 ps 0.9 title 'space-filling', '/tmp/dobrany/calibration/figures/calibration_convergence.dat' index 1 using 1:2 with points pt 7 ps 0.9 title 'surrogate', '/tmp/dobrany/calibration/figures/calibration_convergence.dat' index 2 using 1:2 with points pt 7 ps 0.9 title 'exploration', '/tmp/dobrany/calibration/figures/calibration_convergence.dat' index 3 using 1:2 with steps lw 2 lc rgb '#000000' title 'best so far'
+plot '/work/runs/dobrany_joint/figures/calibration_convergence.dat' index 0 using 1:2 with points pt 7 ps 0.9 title 'stored', '/work/runs/dobrany_joint/figures/calibration_convergence.dat' index 1 using 1:2 with points pt 7 ps 0.9 title 'exploration', '/work/runs/dobrany_joint/figures/calibration_convergence.dat' index 2 using 1:2 with steps lw 2 lc rgb '#000000' title 'best so far'
 set terminal pngcairo size 800,600 enhanced font 'Sans,10'
-set output '/tmp/dobrany/calibration/figures/calibration_convergence.png.tmp-17932'
+set output '/work/runs/dobrany_joint/figures/calibration_convergence.png.tmp-17286'
 replot
 unset output

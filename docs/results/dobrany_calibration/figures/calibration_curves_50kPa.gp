@@ -1,6 +1,6 @@
 # regenerate with: gnuplot calibration_curves_50kPa.gp (writes calibration_curves_50kPa.svg and calibration_curves_50kPa.png)
 set terminal svg size 640,480 enhanced font 'Sans,11' background '#ffffff'
-set output '/tmp/dobrany/calibration/figures/calibration_curves_50kPa.svg.tmp-17932'
+set output '/work/runs/dobrany_joint/figures/calibration_curves_50kPa.svg.tmp-17286'
 calib_svg = GPVAL_OUTPUT
 set terminal svg size 640,720 enhanced font 'Sans,11' background '#ffffff'
 set output calib_svg
@@ -10,11 +10,11 @@ set xlabel 'axial strain {/Symbol e}_a (%)'
 set key bottom right
 set ylabel 'q/{/Symbol s}_3'
 set title '50 kPa'
-plot '/tmp/dobrany/calibration/figures/calibration_curves_50kPa.dat' index 0 using ($1*100):2 with points pt 7 ps 0.5 lc rgb '#000000' title 'recorded', '/tmp/dobrany/calibration/figures/calibration_curves_50kPa.dat' index 1 using ($1*100):2 with lines lw 2 title 'simulated, seed 1'
+plot '/work/runs/dobrany_joint/figures/calibration_curves_50kPa.dat' index 0 using ($1*100):2 with points pt 7 ps 0.5 lc rgb '#000000' title 'recorded', '/work/runs/dobrany_joint/figures/calibration_curves_50kPa.dat' index 1 using ($1*100):2 with lines lw 2 title 'simulated, seed 1'
 unset title
 set key bottom left
 set ylabel 'volumetric strain {/Symbol e}_v (%), contraction +'
-plot '/tmp/dobrany/calibration/figures/calibration_curves_50kPa.dat' index 0 using ($1*100):($3*100) with points pt 7 ps 0.5 lc rgb '#000000' title 'recorded', '/tmp/dobrany/calibration/figures/calibration_curves_50kPa.dat' index 1 using ($1*100):($3*100) with lines lw 2 title 'simulated, seed 1'
+plot '/work/runs/dobrany_joint/figures/calibration_curves_50kPa.dat' index 0 using ($1*100):($3*100) with points pt 7 ps 0.5 lc rgb '#000000' title 'recorded', '/work/runs/dobrany_joint/figures/calibration_curves_50kPa.dat' index 1 using ($1*100):($3*100) with lines lw 2 title 'simulated, seed 1'
 unset multiplot
 unset output
 calib_at = strstrt(calib_svg, '.svg.tmp-')
@@ -27,15 +27,15 @@ set xlabel 'axial strain {/Symbol e}_a (%)'
 set key bottom right
 set ylabel 'q/{/Symbol s}_3'
 set title '50 kPa'
-plot '/tmp/dobrany/calibration/figures/calibration_curves_50kPa.dat' index 0 using ($1*100):2 with points pt 7 ps 0.5 lc rgb '#000000' title 'recorded', '/tmp/dobrany/calibration/figures/calibration_curves_50kPa.dat' index 1 using ($1*100):2 with lines lw 2 title 'simulated, seed 1'
+plot '/work/runs/dobrany_joint/figures/calibration_curves_50kPa.dat' index 0 using ($1*100):2 with points pt 7 ps 0.5 lc rgb '#000000' title 'recorded', '/work/runs/dobrany_joint/figures/calibration_curves_50kPa.dat' index 1 using ($1*100):2 with lines lw 2 title 'simulated, seed 1'
 unset title
 set key bottom left
 set ylabel 'volumetric strain {/Symbol e}_v (%), contraction +'
-plot '/tmp/dobrany/calibration/figures/calibration_curves_50kPa.dat' index 0 using ($1*100):($3*100) with points pt 7 ps 0.5 lc rgb '#000000' title 'recorded', '/tmp/dobrany/calibration/figures/calibration_curves_50kPa.dat' index 1 using ($1*100):($3*100) with lines lw 2 title 'simulated, seed 1'
+plot '/work/runs/dobrany_joint/figures/calibration_curves_50kPa.dat' index 0 using ($1*100):($3*100) with points pt 7 ps 0.5 lc rgb '#000000' title 'recorded', '/work/runs/dobrany_joint/figures/calibration_curves_50kPa.dat' index 1 using ($1*100):($3*100) with lines lw 2 title 'simulated, seed 1'
 unset multiplot
 unset output
 if (calib_at > 0) exit
 set terminal pngcairo size 800,600 enhanced font 'Sans,10'
-set output '/tmp/dobrany/calibration/figures/calibration_curves_50kPa.png.tmp-17932'
+set output '/work/runs/dobrany_joint/figures/calibration_curves_50kPa.png.tmp-17286'
 replot
 unset output

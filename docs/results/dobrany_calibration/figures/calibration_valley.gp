@@ -1,6 +1,6 @@
 # regenerate with: gnuplot calibration_valley.gp (writes calibration_valley.svg and calibration_valley.png)
 set terminal svg size 640,480 enhanced font 'Sans,11' background '#ffffff'
-set output '/tmp/dobrany/calibration/figures/calibration_valley.svg.tmp-17932'
+set output '/work/runs/dobrany_joint/figures/calibration_valley.svg.tmp-17286'
 calib_svg = GPVAL_OUTPUT
 set terminal svg size 680,680 enhanced font 'Sans,11' background '#ffffff'
 set output calib_svg
@@ -10,32 +10,32 @@ set origin 0,0.5
 set size 0.5,0.5
 set xlabel 'rolling\_friction'
 unset logscale x
-set xrange [0:0.6]
+set xrange [0:0.5]
 set ylabel 'sliding\_friction'
 set logscale y
-set yrange [0.2:1]
+set yrange [0.1:0.5]
 set key outside top center horizontal
-plot '/tmp/dobrany/calibration/figures/calibration_valley.dat' index 0 using 1:2 with points pt 7 ps 0.4 lc rgb '#4060a0' title 'valley', '/tmp/dobrany/calibration/figures/calibration_valley.dat' index 1 using 1:2 with points pt 2 ps 2.5 lw 3 lc rgb '#c00000' title 'answer'
+plot '/work/runs/dobrany_joint/figures/calibration_valley.dat' index 0 using 1:2 with points pt 7 ps 0.4 lc rgb '#4060a0' title 'valley', '/work/runs/dobrany_joint/figures/calibration_valley.dat' index 1 using 1:2 with points pt 2 ps 2.5 lw 3 lc rgb '#c00000' title 'answer'
 set origin 0,0
 set size 0.5,0.5
 set xlabel 'rolling\_friction'
 unset logscale x
-set xrange [0:0.6]
+set xrange [0:0.5]
 set ylabel 'young\_modulus\_MPa'
 set logscale y
-set yrange [50:1000]
+set yrange [1000:95000]
 unset key
-plot '/tmp/dobrany/calibration/figures/calibration_valley.dat' index 0 using 1:3 with points pt 7 ps 0.4 lc rgb '#4060a0' title 'valley', '/tmp/dobrany/calibration/figures/calibration_valley.dat' index 1 using 1:3 with points pt 2 ps 2.5 lw 3 lc rgb '#c00000' title 'answer'
+plot '/work/runs/dobrany_joint/figures/calibration_valley.dat' index 0 using 1:3 with points pt 7 ps 0.4 lc rgb '#4060a0' title 'valley', '/work/runs/dobrany_joint/figures/calibration_valley.dat' index 1 using 1:3 with points pt 2 ps 2.5 lw 3 lc rgb '#c00000' title 'answer'
 set origin 0.5,0
 set size 0.5,0.5
 set xlabel 'sliding\_friction'
 set logscale x
-set xrange [0.2:1]
+set xrange [0.1:0.5]
 set ylabel 'young\_modulus\_MPa'
 set logscale y
-set yrange [50:1000]
+set yrange [1000:95000]
 unset key
-plot '/tmp/dobrany/calibration/figures/calibration_valley.dat' index 0 using 2:3 with points pt 7 ps 0.4 lc rgb '#4060a0' title 'valley', '/tmp/dobrany/calibration/figures/calibration_valley.dat' index 1 using 2:3 with points pt 2 ps 2.5 lw 3 lc rgb '#c00000' title 'answer'
+plot '/work/runs/dobrany_joint/figures/calibration_valley.dat' index 0 using 2:3 with points pt 7 ps 0.4 lc rgb '#4060a0' title 'valley', '/work/runs/dobrany_joint/figures/calibration_valley.dat' index 1 using 2:3 with points pt 2 ps 2.5 lw 3 lc rgb '#c00000' title 'answer'
 unset multiplot
 unset output
 calib_at = strstrt(calib_svg, '.svg.tmp-')
@@ -48,36 +48,36 @@ set origin 0,0.5
 set size 0.5,0.5
 set xlabel 'rolling\_friction'
 unset logscale x
-set xrange [0:0.6]
+set xrange [0:0.5]
 set ylabel 'sliding\_friction'
 set logscale y
-set yrange [0.2:1]
+set yrange [0.1:0.5]
 set key outside top center horizontal
-plot '/tmp/dobrany/calibration/figures/calibration_valley.dat' index 0 using 1:2 with points pt 7 ps 0.4 lc rgb '#4060a0' title 'valley', '/tmp/dobrany/calibration/figures/calibration_valley.dat' index 1 using 1:2 with points pt 2 ps 2.5 lw 3 lc rgb '#c00000' title 'answer'
+plot '/work/runs/dobrany_joint/figures/calibration_valley.dat' index 0 using 1:2 with points pt 7 ps 0.4 lc rgb '#4060a0' title 'valley', '/work/runs/dobrany_joint/figures/calibration_valley.dat' index 1 using 1:2 with points pt 2 ps 2.5 lw 3 lc rgb '#c00000' title 'answer'
 set origin 0,0
 set size 0.5,0.5
 set xlabel 'rolling\_friction'
 unset logscale x
-set xrange [0:0.6]
+set xrange [0:0.5]
 set ylabel 'young\_modulus\_MPa'
 set logscale y
-set yrange [50:1000]
+set yrange [1000:95000]
 unset key
-plot '/tmp/dobrany/calibration/figures/calibration_valley.dat' index 0 using 1:3 with points pt 7 ps 0.4 lc rgb '#4060a0' title 'valley', '/tmp/dobrany/calibration/figures/calibration_valley.dat' index 1 using 1:3 with points pt 2 ps 2.5 lw 3 lc rgb '#c00000' title 'answer'
+plot '/work/runs/dobrany_joint/figures/calibration_valley.dat' index 0 using 1:3 with points pt 7 ps 0.4 lc rgb '#4060a0' title 'valley', '/work/runs/dobrany_joint/figures/calibration_valley.dat' index 1 using 1:3 with points pt 2 ps 2.5 lw 3 lc rgb '#c00000' title 'answer'
 set origin 0.5,0
 set size 0.5,0.5
 set xlabel 'sliding\_friction'
 set logscale x
-set xrange [0.2:1]
+set xrange [0.1:0.5]
 set ylabel 'young\_modulus\_MPa'
 set logscale y
-set yrange [50:1000]
+set yrange [1000:95000]
 unset key
-plot '/tmp/dobrany/calibration/figures/calibration_valley.dat' index 0 using 2:3 with points pt 7 ps 0.4 lc rgb '#4060a0' title 'valley', '/tmp/dobrany/calibration/figures/calibration_valley.dat' index 1 using 2:3 with points pt 2 ps 2.5 lw 3 lc rgb '#c00000' title 'answer'
+plot '/work/runs/dobrany_joint/figures/calibration_valley.dat' index 0 using 2:3 with points pt 7 ps 0.4 lc rgb '#4060a0' title 'valley', '/work/runs/dobrany_joint/figures/calibration_valley.dat' index 1 using 2:3 with points pt 2 ps 2.5 lw 3 lc rgb '#c00000' title 'answer'
 unset multiplot
 unset output
 if (calib_at > 0) exit
 set terminal pngcairo size 800,600 enhanced font 'Sans,10'
-set output '/tmp/dobrany/calibration/figures/calibration_valley.png.tmp-17932'
+set output '/work/runs/dobrany_joint/figures/calibration_valley.png.tmp-17286'
 replot
 unset output
