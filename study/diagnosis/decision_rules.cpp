@@ -127,6 +127,42 @@ CandidateVerdict judge(const CandidateMeasurements& c, double m0, double q, cons
   return v;
 }
 
+std::string telling_apart(const CandidateMeasurements& a, const CandidateMeasurements& b) {
+  const auto shares = [](const CandidateMeasurements& c) {
+    std::vector<std::pair<double, double>> by_pressure;  // (pressure, energy), ascending
+    double total = 0.0;
+    for (const auto& [piece, e] : c.signature_energy) {
+      total += e;
+      auto it = std::find_if(by_pressure.begin(), by_pressure.end(),
+                             [&](const auto& x) { return x.first == piece.confining_pressure_kPa; });
+      if (it == by_pressure.end()) by_pressure.push_back({piece.confining_pressure_kPa, e});
+      else it->second += e;
+    }
+    std::sort(by_pressure.begin(), by_pressure.end());
+    if (total > 0.0)
+      for (auto& x : by_pressure) x.second /= total;
+    return by_pressure;
+  };
+  const auto sa = shares(a), sb = shares(b);
+  if (sa.empty() || sa.size() != sb.size()) return {};
+  std::size_t at = 0;
+  for (std::size_t i = 0; i < sa.size(); ++i)
+    if (std::abs(sa[i].second - sb[i].second) > std::abs(sa[at].second - sb[at].second)) at = i;
+  const std::string larger = sa[at].second >= sb[at].second ? a.name : b.name;
+  const double p = sa[at].first;
+  if (at == 0 && sa.size() > 1)
+    return fmt::format("a test below {:g} kPa: the two differ most at the lowest pressure, where {}'s effect is the "
+                       "larger share of its signature",
+                       p, larger);
+  if (at + 1 == sa.size() && sa.size() > 1)
+    return fmt::format("a test above {:g} kPa: the two differ most at the highest pressure, where {}'s effect is the "
+                       "larger share of its signature",
+                       p, larger);
+  return fmt::format("an unload-reload loop in a test at {:g} kPa, where the two differ most ({}'s effect the larger "
+                     "share of its signature)",
+                     p, larger);
+}
+
 Decision decide(const DecisionInput& in) {
   Decision d;
   d.missing_physics = kAnswerUnexplained;
@@ -167,6 +203,25 @@ Decision decide(const DecisionInput& in) {
     d.reason = fmt::format("modelled, {} fits within the packing quantile ({:.4f} -> {:.4f} against {:.4f}), resolves the "
                            "mismatch where its signature is largest and is plausible for the material.{}",
                            m.name, in.base_misfit, m.misfit, in.packing_quantile, untested);
+    // Others that qualify too: equally good explanations of these tests.
+    std::vector<std::size_t> others;
+    for (std::size_t i = 0; i < in.modelled.size(); ++i)
+      if (static_cast<int>(i) != d.chosen && in.modelled[i].second.qualifies) others.push_back(i);
+    std::sort(others.begin(), others.end(), [&](std::size_t x, std::size_t y) {
+      return in.modelled[x].first.aic_change < in.modelled[y].first.aic_change;
+    });
+    if (!others.empty()) {
+      d.equivalent_explanations.push_back(m.name);
+      for (std::size_t i : others) d.equivalent_explanations.push_back(in.modelled[i].first.name);
+      d.telling_apart = telling_apart(m, in.modelled[others.front()].first);
+      d.reason += fmt::format(" It is one of {} explanations these tests cannot tell apart ({}), named for the lowest "
+                              "AIC change{}",
+                              d.equivalent_explanations.size(), joined(d.equivalent_explanations),
+                              d.telling_apart.empty() ? std::string(".")
+                                                      : "; what would tell " + m.name + " from " +
+                                                            in.modelled[others.front()].first.name + ": " +
+                                                            d.telling_apart + ".");
+    }
     return d;
   }
   for (std::size_t i = 0; i < in.modelled.size(); ++i)

@@ -110,6 +110,9 @@ struct CandidateMeasurements {
   double strength = 0.0;             // calibrated strength over the probe's
   std::vector<std::string> remaining_cells;  // significant in its map where its signature is largest
   std::vector<std::string> new_cells;        // significant in its map, not in the base's
+  // Its signature's energy per curve and pressure (the driver's
+  // projection): what tells it from another candidate (telling_apart).
+  std::vector<std::pair<CurvePiece, double>> signature_energy;
   // Plausibility (material_class.hpp), when measured: the low-pressure q_f
   // (mean over seeds) and its seed-to-seed standard deviation, and the
   // largest the class allows (infinite: no limit).
@@ -154,8 +157,25 @@ struct DecisionInput {
   std::vector<std::string> base_significant_cells;
 };
 
+// Two explanations that both qualify fit the same tests within their
+// packing scatter: the tests cannot tell them apart. What could is a test
+// where their effects on the curves differ most. Each signature's share of
+// its energy at each fitted pressure (over both curves) says where its
+// effect sits; the pressure where the two shares differ most is where they
+// part, and an effect growing toward the end of the tested range grows
+// beyond it, so the test is one beyond that end (below the lowest or above
+// the highest pressure; at a middle pressure, one there with an
+// unload-reload loop, the small-strain stiffness being the curves' part
+// three pressures do not sample apart). Empty without signatures.
+std::string telling_apart(const CandidateMeasurements& a, const CandidateMeasurements& b);
+
 struct Decision {
   std::string missing_physics;  // a catalog name, "none" or "unexplained"
+  // When more than one candidate qualifies: all of them, the named one
+  // first (the lowest AIC change), and the test that would tell the named
+  // one from the next.
+  std::vector<std::string> equivalent_explanations;
+  std::string telling_apart;
   int chosen = -1;              // index into modelled when a name
   int best_partial = -1;        // the largest mean gain among the modelled, when unexplained
   std::vector<std::string> remaining_mismatch;  // cells that remain (the best partial's, else the base's)

@@ -469,6 +469,7 @@ class Driver {
                                        base_.targets[static_cast<std::size_t>(fitted_[i])].confining_pressure_kPa},
                             ps.segment(static_cast<Eigen::Index>(i) * 2 * g + curve * g, g).squaredNorm()});
       rc.signature_where = where_largest(energy, spec_.rules.signature_share);
+      rc.signature_energy = energy;
       std::string where;
       for (const auto& piece : rc.signature_where)
         where += fmt::format("{}{} at {:g} kPa", where.empty() ? "" : ", ", piece.curve, piece.confining_pressure_kPa);
@@ -659,6 +660,7 @@ class Driver {
       }
       CandidateMeasurements m;
       m.name = rc.name;
+      m.signature_energy = rc.signature_energy;
       for (std::size_t j = 0; j < after.size(); ++j) m.paired_gains.push_back(r_.base_judged[j] - after[j]);
       m.misfit = rc.misfit_after;
       m.aic_change = n_eff * std::log(m.misfit * m.misfit / (m0 * m0)) + 2.0 * static_cast<double>(c.parameters.size());
@@ -723,8 +725,10 @@ class Driver {
     if (!decided_) decision_ = decide(in);
     r_.missing_physics = decision_.missing_physics;
     r_.remaining_mismatch = decision_.remaining_mismatch;
+    r_.equivalent_explanations = decision_.equivalent_explanations;
+    r_.telling_apart = decision_.telling_apart;
     for (auto& rc : r_.ranking)
-      if (rc.status == "qualifies") rc.status = rc.name == r_.missing_physics ? "named" : "ruled_out";
+      if (rc.status == "qualifies") rc.status = rc.name == r_.missing_physics ? "named" : "equivalent";
     if (const Candidate* c = find_candidate(r_.missing_physics)) {
       std::string params;
       for (const auto& rc : r_.ranking)

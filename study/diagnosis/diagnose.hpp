@@ -55,11 +55,12 @@ struct RankedCandidate {
   std::vector<std::pair<std::string, double>> parameters;  // its calibrated values (base + own), when re-calibrated
   std::vector<std::string> on_bound;  // of those, the keys on a bound (calibration::keys_on_bound)
   std::string stop_reason;
-  // "named", "ruled_out", "implausible", "untested", "not_modelled" (not
+  // "named", "equivalent" (qualifies too, not named), "ruled_out", "implausible", "untested", "not_modelled" (not
   // among the leading), "not_applicable", "not_examined" (the base fits).
   std::string status = "not_modelled";
   std::string untested;                  // why it could not be tested (status untested)
   std::vector<CurvePiece> signature_where;  // where its signature is largest (decision_rules.hpp)
+  std::vector<std::pair<CurvePiece, double>> signature_energy;  // its projected energy per curve and pressure
   std::optional<CandidateMeasurements> measured;  // when modelled and judged
   std::optional<CandidateVerdict> verdict;
 };
@@ -77,6 +78,10 @@ struct DiagnosisResult {
   int replicate_seeds = 0;
   std::vector<double> base_judged;       // the base misfit at each replicate packing
   std::vector<std::string> remaining_mismatch;  // cells that remain when unexplained
+  // When more than one candidate qualifies: all of them, the named one
+  // first, and the test that would tell the first two apart.
+  std::vector<std::string> equivalent_explanations;
+  std::string telling_apart;
   std::string best_partial;              // the best candidate's name when unexplained (empty: none modelled)
   double best_partial_gain = 0.0;
   std::vector<calibration::BoundExtension> base_bound_extensions;  // by the diagnosis, before any candidate

@@ -85,6 +85,8 @@ std::string diagnosis_json(const DiagnosisResult& r) {
     if (c.status == "untested") untested.push_back({{"name", c.name}, {"why", c.untested}});
   j["untested"] = untested;
   j["remaining_mismatch"] = r.remaining_mismatch;
+  j["equivalent_explanations"] = r.equivalent_explanations;
+  j["telling_apart"] = r.telling_apart;
   if (!r.best_partial.empty())
     j["best_partial"] = {{"name", r.best_partial}, {"gain", number_or_null(r.best_partial_gain)}};
   j["conclusion"] = r.conclusion;

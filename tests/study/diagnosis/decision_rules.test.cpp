@@ -187,3 +187,34 @@ TEST_CASE("a gain the t test cannot tell from packing noise names nothing", "[di
   CHECK_FALSE(v.beyond_noise);
   CHECK(decide(c.input({noisy})).missing_physics == kAnswerUnexplained);
 }
+
+TEST_CASE("two candidates that both qualify are equivalent explanations, with the test that tells them apart",
+          "[diagnosis][rules]") {
+  const Case c;
+  auto rolling = c.true_effect();
+  auto crushing = c.modelled("grain_crushing", {0.044, 0.049, 0.046}, {});
+  // Rolling resistance acts most at 50 kPa, crushing most at 400 kPa.
+  const auto piece = [](const char* curve, double p) { return CurvePiece{curve, p}; };
+  rolling.signature_energy = {{piece("q/sigma3", 50), 6.0}, {piece("eps_v", 50), 2.0}, {piece("q/sigma3", 200), 1.5},
+                              {piece("q/sigma3", 400), 0.5}};
+  crushing.signature_energy = {{piece("q/sigma3", 50), 0.5}, {piece("q/sigma3", 200), 2.0}, {piece("q/sigma3", 400), 5.0},
+                               {piece("eps_v", 400), 2.5}};
+  const Decision d = decide(c.input({crushing, rolling}));
+  CHECK(d.missing_physics == "rolling_resistance");  // the lower AIC change (lower misfit)
+  CHECK(d.equivalent_explanations == std::vector<std::string>{"rolling_resistance", "grain_crushing"});
+  // The shares over 50 / 200 / 400 kPa: rolling 0.8 / 0.15 / 0.05,
+  // crushing 0.05 / 0.2 / 0.75: most apart at 50 kPa (0.75 against 0.70).
+  CHECK_THAT(d.telling_apart, Catch::Matchers::Contains("below 50 kPa"));
+  CHECK_THAT(d.telling_apart, Catch::Matchers::Contains("rolling_resistance's effect"));
+  CHECK_THAT(d.reason, Catch::Matchers::Contains("one of 2 explanations these tests cannot tell apart"));
+  // One qualifying candidate: no equivalents.
+  const Decision alone = decide(c.input({rolling}));
+  CHECK(alone.equivalent_explanations.empty());
+  CHECK(alone.telling_apart.empty());
+  // Most apart in the middle: an unload-reload loop there.
+  auto middle = crushing;
+  middle.signature_energy = {{piece("q/sigma3", 50), 5.0}, {piece("q/sigma3", 200), 0.2}, {piece("q/sigma3", 400), 1.0}};
+  auto other = rolling;
+  other.signature_energy = {{piece("q/sigma3", 50), 4.0}, {piece("q/sigma3", 200), 2.5}, {piece("q/sigma3", 400), 1.0}};
+  CHECK_THAT(telling_apart(other, middle), Catch::Matchers::Contains("unload-reload loop in a test at 200 kPa"));
+}
