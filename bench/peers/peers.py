@@ -9,7 +9,8 @@ is its inverse.
 
   peers.py rotate SRC DST              LIGGGHTS frame -> triaxcal frame
   peers.py unrotate SRC DST            triaxcal frame -> LIGGGHTS frame
-  peers.py liggghts-inputs PACKING DIR data file, mesh walls, walls.in
+  peers.py liggghts-inputs PACKING DIR [TYPES]  data file, mesh walls, walls.in
+                                       (TYPES atom types, default 2)
   peers.py timestep PACKING FRACTION E NU RHO   print the time step [s]
   peers.py fraction PACKING DT E NU RHO         timestep_fraction giving DT
   peers.py thermo2csv LOG CSV SIGMA3_KPA        LIGGGHTS thermo -> recording
@@ -74,7 +75,7 @@ def rotate(src, dst, inverse):
     write_packing(dst, new_walls, new, note)
 
 
-def liggghts_inputs(packing, outdir, rho=2650.0):
+def liggghts_inputs(packing, outdir, rho=2650.0, types=2):
     """LIGGGHTS data file (atom_style granular) and the three moving walls
     as ASCII STL squares, for a packing in LIGGGHTS' frame (axis y)."""
     walls, spheres = read_packing(packing)
@@ -84,7 +85,7 @@ def liggghts_inputs(packing, outdir, rho=2650.0):
     over = 0.005     # mesh walls reach this far past the specimen's edges [m]
     with open(os.path.join(outdir, 'packing.data'), 'w') as f:
         f.write('box packing for bench/peers (%s)\n\n' % os.path.basename(packing))
-        f.write('%d atoms\n2 atom types\n\n' % len(spheres))
+        f.write('%d atoms\n%d atom types\n\n' % (len(spheres), types))
         for lo, hi, name in ((xmin, xmax, 'x'), (ymin, ymax, 'y'), (zmin, zmax, 'z')):
             f.write('%.12e %.12e %slo %shi\n' % (lo - margin, hi + margin, name, name))
         f.write('\nAtoms\n\n')
@@ -339,7 +340,7 @@ def main(argv):
     elif cmd == 'unrotate':
         rotate(a[0], a[1], inverse=True)
     elif cmd == 'liggghts-inputs':
-        liggghts_inputs(a[0], a[1])
+        liggghts_inputs(a[0], a[1], types=int(a[2]) if len(a) > 2 else 2)
     elif cmd == 'timestep':
         print('%.10e' % (float(a[1]) * rayleigh(r_min_of(a[0]), float(a[2]), float(a[3]), float(a[4]))))
     elif cmd == 'fraction':
