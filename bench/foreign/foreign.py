@@ -1,0 +1,325 @@
+#!/usr/bin/env python3
+"""Helpers of bench/foreign/make_recordings.sh (standard library only).
+
+The cases, their LIGGGHTS models and hidden values live here (CASES), so
+the shell script, the model files and truth.json cannot disagree.
+Packings are bench/peers/peers.py's text format (`x y z r` a line, metres,
+a `# walls xmin xmax ymin ymax zmin zmax` header), in LIGGGHTS' frame
+(axis y).
+
+  foreign.py cases                        the case names, one a line
+  foreign.py count CASE RATIO             spheres for D/d50 = RATIO
+  foreign.py hd CASE                      the case's H/D
+  foreign.py loose N HD SEED OUT          a loose random packing (solid fraction 0.33)
+  foreign.py prep-steps LOOSE DT VMAX     consolidation steps for a loose packing
+  foreign.py model CASE SET OUT           the case's LIGGGHTS model file
+  foreign.py packing DUMP LOG OUT         consolidated packing from final.dump + log
+  foreign.py record DIR CSV SIGMA3_KPA STRAIN ROWS SEED
+                                          concealed recording of the shear run in DIR
+  foreign.py truth SET OUT PARTICLES SEEDS_JSON   truth.json of a set
+"""
+import json
+import math
+import os
+import random
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, '..', 'peers'))
+import peers  # noqa: E402  (read_packing, write_packing, thermo_rows)
+
+# Material of every case (bench/peers/compare.sh's): E 1e8 Pa, nu 0.25,
+# restitution 0.5, sliding friction 0.5 between spheres, rho 2650, walls
+# of the same E and nu. Radii uniform (by number) in 0.5-1.0 mm.
+E, NU, RESTITUTION, MU, RHO = 1e8, 0.25, 0.5, 0.5, 2650.0
+R_MIN, R_MAX = 0.5e-3, 1.0e-3
+# d50 by mass of diameters uniform by number in [1, 2] mm: the mass passing
+# is (d^4 - 1) / 15, one half at d = 8.5^(1/4) mm.
+D50 = 8.5 ** 0.25 * 1e-3
+MEAN_SPHERE_VOLUME = math.pi / 6.0 * (2.0 ** 4 - 1.0) / 4.0 * 1e-9   # m^3
+POROSITY_GUESS = 0.37  # porosity at shear, to size a specimen before it is made
+
+# Catalog probe values (study/diagnosis/catalog.cpp) for the README and
+# truth.json: the hidden values are at least 40 % away from them.
+PROBES = {
+    'rolling_resistance': ('material.rolling_friction', 0.3),
+    'cohesion': ('material.cohesion_kPa', 150.0),
+    'end_restraint': ('boundary.platen_friction', 0.6),
+}
+
+# Hidden values per set. cohesion: LIGGGHTS' cohesion sjkr energy density k
+# [J/m^3]; its adhesion k * (contact area) relates to triaxcal's
+# c pi R*^2 by c ~ 2 k delta / R* (see README). linear_contact: the
+# characteristic velocity [m/s] of LIGGGHTS' model hooke, which sets its
+# constant stiffness (kn_mean in truth.json).
+CASES = {
+    'control': {'hd': 2.0, 'effect': 'none', 'catalog': True, 'values': {'tuning': {}, 'test': {}}},
+    'rolling_resistance': {'hd': 2.0, 'effect': 'rolling_resistance', 'catalog': True,
+                           'values': {'tuning': {'mu_r': 0.15}, 'test': {'mu_r': 0.45}}},
+    'cohesion': {'hd': 2.0, 'effect': 'cohesion', 'catalog': True,
+                 'values': {'tuning': {'cohesion_energy_density_J_m3': 2.5e5},
+                            'test': {'cohesion_energy_density_J_m3': 2.2e6}}},
+    'end_restraint': {'hd': 1.0, 'effect': 'end_restraint', 'catalog': True,
+                      'values': {'tuning': {'platen_friction': 0.3}, 'test': {'platen_friction': 0.9}}},
+    'linear_contact': {'hd': 2.0, 'effect': 'linear_contact', 'catalog': False,
+                       'values': {'tuning': {'characteristic_velocity_m_s': 0.0}, 'test': {}}},
+}
+# linear_contact: constant normal stiffness kn of a mean pair (d = 1.5 mm),
+# per set [N/m]; the characteristic velocity giving it is derived below.
+LINEAR_KN = {'tuning': 1.0e4, 'test': 2.0e4}
+SET_SEEDS = {'tuning': 1000, 'test': 2000, 'smoke': 9000}
+
+
+def effective_modulus():
+    return 1.0 / (2.0 * (1.0 - NU * NU) / E)
+
+
+def mean_pair():
+    """R* [m] and m* [kg] of two spheres of diameter 1.5 mm."""
+    r = 0.75e-3
+    m = RHO * 4.0 / 3.0 * math.pi * r ** 3
+    return r / 2.0, m / 2.0
+
+
+def hooke_kn(v):
+    """kn of LIGGGHTS' model hooke (normal_model_hooke.h) for the mean pair."""
+    reff, meff = mean_pair()
+    y = effective_modulus()
+    return 16.0 / 15.0 * math.sqrt(reff) * y * (15.0 * meff * v * v / (16.0 * math.sqrt(reff) * y)) ** 0.2
+
+
+def hooke_velocity(kn):
+    """The characteristic velocity giving hooke_kn(v) = kn."""
+    reff, meff = mean_pair()
+    y = effective_modulus()
+    a = 16.0 / 15.0 * math.sqrt(reff) * y
+    return math.sqrt((kn / a) ** 5 * 16.0 * math.sqrt(reff) * y / (15.0 * meff))
+
+
+def hidden(case, set_name):
+    v = dict(CASES[case]['values'].get(set_name if set_name in ('tuning', 'test') else 'tuning', {}))
+    if case == 'linear_contact':
+        kn = LINEAR_KN['tuning' if set_name not in LINEAR_KN else set_name]
+        v = {'characteristic_velocity_m_s': hooke_velocity(kn), 'kn_mean_pair_N_m': kn}
+    return v
+
+
+def count(case, ratio):
+    """Spheres for a specimen of width ratio * d50 at the case's H/D."""
+    w = ratio * D50
+    vol = w * w * CASES[case]['hd'] * w
+    return int(math.ceil(vol * (1.0 - POROSITY_GUESS) / MEAN_SPHERE_VOLUME))
+
+
+def loose(n, hd, seed, out, fraction=0.33):
+    """n spheres, radii uniform in [R_MIN, R_MAX], placed at random without
+    overlap (largest first) in a box of solid fraction `fraction`, H/D hd
+    along y."""
+    rng = random.Random(seed)
+    radii = sorted((0.5 * rng.uniform(2 * R_MIN, 2 * R_MAX) for _ in range(n)), reverse=True)
+    solid = sum(4.0 / 3.0 * math.pi * r ** 3 for r in radii)
+    w = (solid / fraction / hd) ** (1.0 / 3.0)
+    lx, ly, lz = w, hd * w, w
+    cell = 2.0 * R_MAX
+    nx, ny, nz = (max(1, int(l / cell)) for l in (lx, ly, lz))
+    grid = {}
+    placed = []
+    for r in radii:
+        for attempt in range(200000):
+            x = rng.uniform(r, lx - r)
+            y = rng.uniform(r, ly - r)
+            z = rng.uniform(r, lz - r)
+            i, j, k = min(int(x / lx * nx), nx - 1), min(int(y / ly * ny), ny - 1), min(int(z / lz * nz), nz - 1)
+            ok = True
+            for di in (-1, 0, 1):
+                for dj in (-1, 0, 1):
+                    for dk in (-1, 0, 1):
+                        for (px, py, pz, pr) in grid.get((i + di, j + dj, k + dk), ()):
+                            if (px - x) ** 2 + (py - y) ** 2 + (pz - z) ** 2 < (pr + r) ** 2:
+                                ok = False
+                                break
+                        if not ok:
+                            break
+                    if not ok:
+                        break
+                if not ok:
+                    break
+            if ok:
+                grid.setdefault((i, j, k), []).append((x, y, z, r))
+                placed.append((x, y, z, r))
+                break
+        else:
+            sys.exit('foreign.py loose: could not place sphere %d of %d' % (len(placed) + 1, n))
+    peers.write_packing(out, [0.0, lx, 0.0, ly, 0.0, lz], placed,
+                        'loose random packing, seed %d, solid fraction %.3f' % (seed, fraction))
+
+
+def model(case, set_name, out):
+    """LIGGGHTS model file: material properties for 3 atom types (1 spheres,
+    2 lateral walls, 3 platens) and the pair style. MU (sliding friction of
+    the spheres) and MUP (platen friction) are index variables a caller may
+    set first (consolidate.liggghts sets MU to the preparation friction and
+    MUP 0)."""
+    v = hidden(case, set_name)
+    mup = v.get('platen_friction', 0.0)
+    lines = ['# LIGGGHTS model file written by bench/foreign/foreign.py',
+             'variable MU  index %g' % MU, 'variable MUP index %g' % mup,
+             'fix pE  all property/global youngsModulus peratomtype %g %g %g' % (E, E, E),
+             'fix pnu all property/global poissonsRatio peratomtype %g %g %g' % (NU, NU, NU),
+             'fix pe  all property/global coefficientRestitution peratomtypepair 3 ' + ' '.join(['%g' % RESTITUTION] * 9),
+             'fix pmu all property/global coefficientFriction peratomtypepair 3 ${MU} 0 ${MUP} 0 0 0 ${MUP} 0 0']
+    style = 'hertz tangential history'
+    if case == 'rolling_resistance':
+        lines.append('fix pmr all property/global coefficientRollingFriction peratomtypepair 3 %g 0 0 0 0 0 0 0 0'
+                     % v['mu_r'])
+        style += ' rolling_friction epsd2'
+    elif case == 'cohesion':
+        lines.append('fix pced all property/global cohesionEnergyDensity peratomtypepair 3 %g 0 0 0 0 0 0 0 0'
+                     % v['cohesion_energy_density_J_m3'])
+        style += ' cohesion sjkr'
+    elif case == 'linear_contact':
+        lines.append('fix pcv all property/global characteristicVelocity scalar %.6g' % v['characteristic_velocity_m_s'])
+        style = 'hooke tangential history'
+    lines.append('pair_style gran model %s' % style)
+    with open(out, 'w') as f:
+        f.write('\n'.join(lines) + '\n')
+
+
+def log_line(log, key):
+    with open(log) as f:
+        for line in f:
+            p = line.split()
+            if p and p[0] == key:
+                return [float(x) for x in p[1:]]
+    sys.exit('%s: no %s line' % (log, key))
+
+
+def packing(dump, log, out):
+    walls = log_line(log, 'final_walls')
+    stress = log_line(log, 'final_stress')
+    spheres, lines = [], open(dump).read().split('\n')
+    i = next(k for k, l in enumerate(lines) if l.startswith('ITEM: ATOMS'))
+    for l in lines[i + 1:]:
+        p = l.split()
+        if len(p) == 5:
+            spheres.append(tuple(float(x) for x in p[1:5]))
+    peers.write_packing(out, walls, spheres, 'consolidated in LIGGGHTS 3.8, wall stresses %s Pa'
+                        % ' '.join('%.4g' % s for s in stress))
+    vs = sum(4.0 / 3.0 * math.pi * s[3] ** 3 for s in spheres)
+    v = (walls[1] - walls[0]) * (walls[3] - walls[2]) * (walls[5] - walls[4])
+    print('%d spheres, porosity %.4f, walls %s mm, stresses %s kPa'
+          % (len(spheres), 1.0 - vs / v, ' x '.join('%.2f' % (1e3 * (walls[2 * k + 1] - walls[2 * k])) for k in range(3)),
+             ' '.join('%.1f' % (s / 1e3) for s in stress)))
+
+
+def interp(xs, ys, x):
+    if x <= xs[0]:
+        return ys[0]
+    for k in range(1, len(xs)):
+        if xs[k] >= x:
+            t = (x - xs[k - 1]) / (xs[k] - xs[k - 1]) if xs[k] > xs[k - 1] else 0.0
+            return ys[k - 1] + t * (ys[k] - ys[k - 1])
+    return ys[-1]
+
+
+def record(run_dir, csv, sigma3_kpa, strain, nrows, seed, q_noise=0.005, ev_noise=2e-5):
+    """The concealed recording: eps_a, q, eps_v of the shear run in run_dir
+    (bench/peers/shear.liggghts' thermo columns), resampled to nrows + 1
+    evenly spaced axial strains from 0 to `strain`, with Gaussian noise
+    (q_noise * q_peak on q, ev_noise on eps_v) from `seed`."""
+    rows = peers.thermo_rows(os.path.join(run_dir, 'log.liggghts'))
+    walls, spheres = peers.read_packing(os.path.join(run_dir, 'packing.txt'))
+    xmin, xmax, ymin, ymax, zmin, zmax = walls
+    h0 = ymax - ymin
+    v0 = (xmax - xmin) * h0 * (zmax - zmin)
+    ea, q, ev = [], [], []
+    for r in rows:
+        h = r['ytop'] - ymin
+        ea.append((h0 - h) / h0)
+        ev.append((v0 - (r['xwall'] - xmin) * h * (r['zwall'] - zmin)) / v0)
+        q.append((r['sy'] - 0.5 * (r['sx'] + r['sz'])) / 1e3)
+    if ea[-1] < strain * (1.0 - 1e-6):
+        sys.exit('%s: the run reached eps_a = %.4f, short of %.4f' % (run_dir, ea[-1], strain))
+    vs = sum(4.0 / 3.0 * math.pi * s[3] ** 3 for s in spheres)
+    n = 1.0 - vs / v0
+    rng = random.Random(seed)
+    grid = [strain * k / nrows for k in range(nrows + 1)]
+    qs = [interp(ea, q, x) for x in grid]
+    evs = [interp(ea, ev, x) for x in grid]
+    sq = q_noise * max(qs)
+    with open(csv, 'w') as f:
+        f.write('# recording: drained triaxial compression\n')
+        f.write('# material: spheres (LIGGGHTS 3.8, case withheld)\n')
+        f.write('# source: LIGGGHTS 3.8 (bench/foreign/make_recordings.sh, effect withheld)\n')
+        f.write('# confining_pressure_kPa: %g\n' % sigma3_kpa)
+        f.write('# initial_void_ratio: %.4f\n' % (n / (1.0 - n)))
+        f.write('# measurement: global\n# specimen_shape: box\n')
+        f.write('# specimen_width_mm: %.2f\n' % (1e3 * (xmax - xmin)))
+        f.write('# specimen_depth_mm: %.2f\n' % (1e3 * (zmax - zmin)))
+        f.write('# specimen_height_mm: %.2f\n' % (1e3 * h0))
+        f.write('# drainage: drained\n')
+        f.write('axial_strain,deviator_stress_kPa,volumetric_strain\n')
+        for k, x in enumerate(grid):
+            dq = rng.gauss(0.0, sq) if k > 0 else 0.0
+            de = rng.gauss(0.0, ev_noise) if k > 0 else 0.0
+            f.write('%.5f,%.2f,%.6f\n' % (x, qs[k] + dq, evs[k] + de))
+    print('%s: e0 %.4f, q_peak %.1f kPa, eps_v end %+.4f' % (os.path.basename(csv), n / (1.0 - n), max(qs), evs[-1]))
+
+
+def truth(set_name, out, particles, seeds):
+    """truth.json of a set: the cases made now, kept beside those an earlier
+    call made (a later --cases run adds to the file)."""
+    d = {'set': set_name, 'format': 'bench/foreign/README.md', 'cases': {}}
+    if os.path.exists(out):
+        with open(out) as f:
+            d['cases'] = json.load(f).get('cases', {})
+    for case, c in CASES.items():
+        if case not in seeds:
+            continue
+        entry = {'effect': c['effect'], 'in_catalog': c['catalog'], 'hidden': hidden(case, set_name),
+                 'height_over_width': c['hd'], 'particles': particles.get(case), 'seeds': seeds[case]}
+        if case in PROBES:
+            key, probe = PROBES[case]
+            entry['catalog_key'] = key
+            entry['catalog_probe'] = probe
+        d['cases'][case] = entry
+    d['grain_crushing'] = 'not made: LIGGGHTS 3.8 has no contact model for breakage'
+    with open(out, 'w') as f:
+        json.dump(d, f, indent=2, sort_keys=True)
+        f.write('\n')
+
+
+def main(argv):
+    if len(argv) < 2:
+        sys.exit(__doc__)
+    cmd, a = argv[1], argv[2:]
+    if cmd == 'cases':
+        print('\n'.join(CASES))
+    elif cmd == 'count':
+        print(count(a[0], float(a[1])))
+    elif cmd == 'hd':
+        print('%g' % CASES[a[0]]['hd'])
+    elif cmd == 'loose':
+        loose(int(a[0]), float(a[1]), int(a[2]), a[3])
+    elif cmd == 'prep-steps':
+        # The y+ wall travels about 0.2 of the loose height to the consolidated
+        # packing at VMAX; then 15,000 steps for the servos to settle (a
+        # 300-sphere smoke run was within 0.1 % of sigma3 9,000 steps after
+        # the walls stopped).
+        walls = peers.read_packing(a[0])[0]
+        print(int(math.ceil(0.2 * (walls[3] - walls[2]) / (float(a[2]) * float(a[1])))) + 15000)
+    elif cmd == 'model':
+        model(a[0], a[1], a[2])
+    elif cmd == 'packing':
+        packing(a[0], a[1], a[2])
+    elif cmd == 'record':
+        record(a[0], a[1], float(a[2]), float(a[3]), int(a[4]), int(a[5]))
+    elif cmd == 'truth':
+        truth(a[0], a[1], json.loads(a[2]), json.loads(a[3]))
+    else:
+        sys.exit('foreign.py: unknown command %s\n%s' % (cmd, __doc__))
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main(sys.argv))
