@@ -17,6 +17,7 @@ a `# walls xmin xmax ymin ymax zmin zmax` header), in LIGGGHTS' frame
   foreign.py record DIR CSV SIGMA3_KPA STRAIN ROWS SEED
                                           concealed recording of the shear run in DIR
   foreign.py truth SET OUT PARTICLES SEEDS_JSON   truth.json of a set
+  foreign.py table                        cases, probe and hidden values (markdown)
 """
 import json
 import math
@@ -53,20 +54,20 @@ PROBES = {
 # characteristic velocity [m/s] of LIGGGHTS' model hooke, which sets its
 # constant stiffness (kn_mean in truth.json).
 CASES = {
-    'control': {'hd': 2.0, 'effect': 'none', 'catalog': True, 'values': {'tuning': {}, 'test': {}}},
+    'control': {'hd': 2.0, 'effect': 'none', 'catalog': None, 'values': {'tuning': {}, 'test': {}}},
     'rolling_resistance': {'hd': 2.0, 'effect': 'rolling_resistance', 'catalog': True,
                            'values': {'tuning': {'mu_r': 0.15}, 'test': {'mu_r': 0.45}}},
     'cohesion': {'hd': 2.0, 'effect': 'cohesion', 'catalog': True,
-                 'values': {'tuning': {'cohesion_energy_density_J_m3': 2.5e5},
-                            'test': {'cohesion_energy_density_J_m3': 2.2e6}}},
+                 'values': {'tuning': {'cohesion_energy_density_J_m3': 2.2e6},
+                            'test': {'cohesion_energy_density_J_m3': 3.0e6}}},
     'end_restraint': {'hd': 1.0, 'effect': 'end_restraint', 'catalog': True,
                       'values': {'tuning': {'platen_friction': 0.3}, 'test': {'platen_friction': 0.9}}},
     'linear_contact': {'hd': 2.0, 'effect': 'linear_contact', 'catalog': False,
-                       'values': {'tuning': {'characteristic_velocity_m_s': 0.0}, 'test': {}}},
+                       'values': {'tuning': {}, 'test': {}}},
 }
 # linear_contact: constant normal stiffness kn of a mean pair (d = 1.5 mm),
 # per set [N/m]; the characteristic velocity giving it is derived below.
-LINEAR_KN = {'tuning': 1.0e4, 'test': 2.0e4}
+LINEAR_KN = {'tuning': 1.0e4, 'test': 1.4e4}
 SET_SEEDS = {'tuning': 1000, 'test': 2000, 'smoke': 9000}
 
 
@@ -102,6 +103,38 @@ def hidden(case, set_name):
         kn = LINEAR_KN['tuning' if set_name not in LINEAR_KN else set_name]
         v = {'characteristic_velocity_m_s': hooke_velocity(kn), 'kn_mean_pair_N_m': kn}
     return v
+
+
+def mean_contact(p, porosity=0.38, coordination=5.0):
+    """Estimated overlap delta [m] and Hertz tangent stiffness [N/m] of a
+    mean contact (d = 1.5 mm, R* = 0.375 mm) at mean stress p [Pa]: mean
+    contact force F = p pi d^2 / ((1 - n) Z) (from p = N_c F d / (3 V)), with
+    n = 0.38 and Z = 5 assumed, and Hertz F = 4/3 E* sqrt(R*) delta^1.5."""
+    reff = mean_pair()[0]
+    es = effective_modulus()
+    force = p * math.pi * (1.5e-3) ** 2 / ((1.0 - porosity) * coordination)
+    delta = (3.0 * force / (4.0 * es * math.sqrt(reff))) ** (2.0 / 3.0)
+    return delta, 2.0 * es * math.sqrt(reff * delta)
+
+
+def equivalents(case, set_name, pressures=(50, 100, 200)):
+    """The hidden value in the catalog's terms, estimated at each pressure
+    [kPa] (README.md): cohesion, c of triaxcal's F_a = c pi R*^2 giving
+    sjkr's k pi a^2 at the mean contact, a^2 = 2 R* delta, c = 2 k delta / R*;
+    linear_contact, the confining pressure at which a Hertz mean contact has
+    the case's constant stiffness."""
+    v = hidden(case, set_name)
+    reff = mean_pair()[0]
+    if case == 'cohesion':
+        k = v['cohesion_energy_density_J_m3']
+        return {'cohesion_kPa_equivalent': {str(p): round(2.0 * k * mean_contact(p * 1e3)[0] / reff / 1e3, 1)
+                                            for p in pressures}}
+    if case == 'linear_contact':
+        kn, p = v['kn_mean_pair_N_m'], 1e3
+        while mean_contact(p)[1] < kn:
+            p *= 1.01
+        return {'hertz_equivalent_pressure_kPa': round(p / 1e3)}
+    return {}
 
 
 def count(case, ratio):
@@ -277,7 +310,10 @@ def truth(set_name, out, particles, seeds):
         if case not in seeds:
             continue
         entry = {'effect': c['effect'], 'in_catalog': c['catalog'], 'hidden': hidden(case, set_name),
-                 'height_over_width': c['hd'], 'particles': particles.get(case), 'seeds': seeds[case]}
+                 'hidden_in_catalog_terms': equivalents(case, set_name),
+                 'height_over_width': c['hd'], 'particles': particles.get(case), 'seeds': seeds[case],
+                 'expected': ('no effect' if c['effect'] == 'none' else
+                              c['effect'] if c['catalog'] else 'an effect outside the catalog')}
         if case in PROBES:
             key, probe = PROBES[case]
             entry['catalog_key'] = key
@@ -287,6 +323,27 @@ def truth(set_name, out, particles, seeds):
     with open(out, 'w') as f:
         json.dump(d, f, indent=2, sort_keys=True)
         f.write('\n')
+
+
+def table():
+    print('| case | LIGGGHTS model | catalog probe | tuning | test |')
+    print('|---|---|---|---|---|')
+    for case, c in CASES.items():
+        probe = '%s = %g' % PROBES[case] if case in PROBES else ('none (control)' if case == 'control' else 'not in the catalog')
+        cells = []
+        for s in ('tuning', 'test'):
+            v = hidden(case, s)
+            eq = equivalents(case, s)
+            txt = ', '.join('%s = %.4g' % kv for kv in v.items()) or '-'
+            if 'cohesion_kPa_equivalent' in eq:
+                txt += ' (c ~ %s kPa at 50/100/200 kPa)' % ' / '.join('%g' % x for x in eq['cohesion_kPa_equivalent'].values())
+            if 'hertz_equivalent_pressure_kPa' in eq:
+                txt += ' (a Hertz contact this stiff at ~%d kPa)' % eq['hertz_equivalent_pressure_kPa']
+            cells.append(txt)
+        model = {'control': 'hertz tangential history', 'rolling_resistance': '+ rolling_friction epsd2',
+                 'cohesion': '+ cohesion sjkr', 'end_restraint': 'platens (type 3) friction, H/D 1',
+                 'linear_contact': 'hooke tangential history'}[case]
+        print('| %s | %s | %s | %s | %s |' % (case, model, probe, cells[0], cells[1]))
 
 
 def main(argv):
@@ -314,6 +371,8 @@ def main(argv):
         packing(a[0], a[1], a[2])
     elif cmd == 'record':
         record(a[0], a[1], float(a[2]), float(a[3]), int(a[4]), int(a[5]))
+    elif cmd == 'table':
+        table()
     elif cmd == 'truth':
         truth(a[0], a[1], json.loads(a[2]), json.loads(a[3]))
     else:
