@@ -13,7 +13,8 @@ a `# walls xmin xmax ymin ymax zmin zmax` header), in LIGGGHTS' frame
   foreign.py loose N HD SEED OUT          a loose random packing (solid fraction 0.33)
   foreign.py prep-steps LOOSE DT VMAX     consolidation steps for a loose packing
   foreign.py model CASE SET OUT           the case's LIGGGHTS model file
-  foreign.py packing DUMP LOG OUT         consolidated packing from final.dump + log
+  foreign.py packing DUMP LOG OUT [SIG3]  consolidated packing from final.dump + log
+                                          (fails if a wall stress is 2 % off SIG3 [Pa])
   foreign.py record DIR CSV SIGMA3_KPA STRAIN ROWS SEED
                                           concealed recording of the shear run in DIR
   foreign.py truth SET OUT PARTICLES SEEDS_JSON   truth.json of a set
@@ -68,7 +69,9 @@ CASES = {
 # linear_contact: constant normal stiffness kn of a mean pair (d = 1.5 mm),
 # per set [N/m]; the characteristic velocity giving it is derived below.
 LINEAR_KN = {'tuning': 1.0e4, 'test': 1.4e4}
-SET_SEEDS = {'tuning': 1000, 'test': 2000, 'smoke': 9000}
+# Packing seed of a test: SET_SEEDS[set] + 1000 * (case's place in CASES,
+# from 1) + the confining pressure in kPa; the noise seed is that + 500.
+SET_SEEDS = {'tuning': 100000, 'test': 200000, 'smoke': 900000}
 
 
 def effective_modulus():
@@ -227,9 +230,12 @@ def log_line(log, key):
     sys.exit('%s: no %s line' % (log, key))
 
 
-def packing(dump, log, out):
+def packing(dump, log, out, sigma3=None):
     walls = log_line(log, 'final_walls')
     stress = log_line(log, 'final_stress')
+    if sigma3 is not None and any(abs(s - sigma3) > 0.02 * sigma3 for s in stress):
+        sys.exit('%s: wall stresses %s Pa at the end of consolidation, not within 2 %% of %g'
+                 % (log, ' '.join('%.4g' % s for s in stress), sigma3))
     spheres, lines = [], open(dump).read().split('\n')
     i = next(k for k, l in enumerate(lines) if l.startswith('ITEM: ATOMS'))
     for l in lines[i + 1:]:
@@ -309,6 +315,9 @@ def truth(set_name, out, particles, seeds):
     for case, c in CASES.items():
         if case not in seeds:
             continue
+        old = d['cases'].get(case, {}).get('seeds')
+        if isinstance(old, dict):
+            seeds[case] = dict(old, **seeds[case])
         entry = {'effect': c['effect'], 'in_catalog': c['catalog'], 'hidden': hidden(case, set_name),
                  'hidden_in_catalog_terms': equivalents(case, set_name),
                  'height_over_width': c['hd'], 'particles': particles.get(case), 'seeds': seeds[case],
@@ -359,16 +368,17 @@ def main(argv):
     elif cmd == 'loose':
         loose(int(a[0]), float(a[1]), int(a[2]), a[3])
     elif cmd == 'prep-steps':
-        # The y+ wall travels about 0.2 of the loose height to the consolidated
-        # packing at VMAX; then 15,000 steps for the servos to settle (a
-        # 300-sphere smoke run was within 0.1 % of sigma3 9,000 steps after
-        # the walls stopped).
+        # The walls travel about 0.2 of their sides to the consolidated
+        # packing, the x+ wall at VMAX (the others as fast in strain), then
+        # 20,000 steps for the servos to settle (a 300-sphere smoke run was
+        # within 0.1 % of sigma3 9,000 steps after the walls stopped);
+        # 0.25 for a margin.
         walls = peers.read_packing(a[0])[0]
-        print(int(math.ceil(0.2 * (walls[3] - walls[2]) / (float(a[2]) * float(a[1])))) + 15000)
+        print(int(math.ceil(0.25 * (walls[1] - walls[0]) / (float(a[2]) * float(a[1])))) + 20000)
     elif cmd == 'model':
         model(a[0], a[1], a[2])
     elif cmd == 'packing':
-        packing(a[0], a[1], a[2])
+        packing(a[0], a[1], a[2], float(a[3]) if len(a) > 3 else None)
     elif cmd == 'record':
         record(a[0], a[1], float(a[2]), float(a[3]), int(a[4]), int(a[5]))
     elif cmd == 'table':

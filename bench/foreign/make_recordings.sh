@@ -79,10 +79,10 @@ for c in $all_cases; do
   hd=$(fpy hd "$c")
   n="${particles:-$(fpy count "$c" "$ratio")}"
   dest="$out/$set_name/$c"; mkdir -p "$dest"
-  pi=0; seeds=""
+  seeds=""
   for p in $pressures; do
-    pi=$((pi + 1))
-    seed=$((base_seed + 10 * ci + pi))
+    case "$p" in *[!0-9]*|"") echo "make_recordings.sh: pressures are whole kPa ($p)" >&2; exit 2 ;; esac
+    seed=$((base_seed + 1000 * ci + p))
     run="$work/$set_name/$c/${p}kPa"; rm -rf "$run"; mkdir -p "$run/consolidate" "$run/shear"
     t0=$(date +%s)
     # Consolidation of a loose packing to sigma3.
@@ -93,7 +93,7 @@ for c in $all_cases; do
     (cd "$run/consolidate" && liggghts -in "$here/consolidate.liggghts" -var SIG3 "${p}e3" -var MU $prep_mu \
        -var NSTEPS "$nprep" -var DT $dt -var VMAX $vmax -log log.liggghts > run.log 2>&1) ||
       { tail -20 "$run/consolidate/run.log" >&2; say "consolidation failed: $run/consolidate"; exit 1; }
-    packed=$(fpy packing "$run/consolidate/final.dump" "$run/consolidate/log.liggghts" "$run/shear/packing.txt")
+    packed=$(fpy packing "$run/consolidate/final.dump" "$run/consolidate/log.liggghts" "$run/shear/packing.txt" "${p}e3")
     t1=$(date +%s)
     # Shear, the case's model with the spheres' friction 0.5 and its platens.
     ppy liggghts-inputs "$run/shear/packing.txt" "$run/shear" 3 > /dev/null
@@ -107,10 +107,10 @@ for c in $all_cases; do
     line="$set_name $c ${p} kPa: $n spheres, H/D $hd; consolidation $nprep steps $((t1 - t0)) s, shear $shear_steps steps $((t2 - t1)) s; $packed; $rec"
     echo "$line"; echo "$(date -u +%Y-%m-%dT%H:%MZ) $line" >> "$work/timings.txt"
     [ "$keep" = 1 ] || rm -rf "$run"
-    seeds="${seeds:+$seeds, }$seed"
+    seeds="${seeds:+$seeds, }\"$p\": $seed"
     made=$((made + 1))
   done
-  particles_json+="\"$c\": $n, "; seeds_json+="\"$c\": [$seeds], "
+  particles_json+="\"$c\": $n, "; seeds_json+="\"$c\": {$seeds}, "
 done
 particles_json="${particles_json%, }}"; seeds_json="${seeds_json%, }}"
 fpy truth "$set_name" "$out/$set_name/truth.json" "$particles_json" "$seeds_json"
