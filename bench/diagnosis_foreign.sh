@@ -1,0 +1,132 @@
+#!/usr/bin/env bash
+# The diagnosis on recordings made by another engine (issue 15, item 5):
+# LIGGGHTS 3.8 recordings (bench/foreign/make_recordings.sh) of a control,
+# each catalog effect LIGGGHTS can make and one effect the catalog does not
+# hold, at 50, 100 and 200 kPa, in a tuning set and a test set with other
+# seeds and hidden values (bench/data/foreign/<set>/, truth.json beside).
+# Each case's recordings are copied to a neutral folder name and diagnosed
+# with bench/designs/foreign_base.toml as the base (mu and E free), not told
+# the case. Each in-catalog effect is diagnosed twice: with the whole
+# catalog, and leave-one-out (its own entry taken out of
+# [diagnosis] candidates).
+#
+# Scoring (the right answer per run):
+#   control                       none
+#   in-catalog effect             its name (and rmse_after <= 0.7 rmse_before)
+#   leave-one-out, off-catalog    unexplained; a name that lists
+#                                 equivalent_explanations counts `equivalent`
+# wrong_name: a catalog name where another answer was right and it does not
+# say it is one of several (the worst error); none_for_effect: "none" where
+# an effect is hidden. Thresholds are never set on the test set (the
+# default): tune on --set tuning and on triaxcal's own concealed data.
+#
+# Usage: bench/diagnosis_foreign.sh [--set test|tuning] [--cases a,b] [--data DIR] [--jobs N]
+#   --cases: a part of the cases (control, rolling_resistance, cohesion,
+#   end_restraint, linear_contact; a case runs with its leave-one-out run);
+#   each part should stay within about two hours on 2 cores.
+# Environment: TRIAXCAL_EXE (bench/triaxcal_exe.sh).
+# Last line: correct=N/M wrong_name=K equivalent=E none_for_effect=J wall_s=S
+set -euo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+set_name=test
+data="$here/data/foreign"
+cases=""
+jobs=2
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --set) set_name="$2"; shift 2 ;;
+    --cases) cases="${2//,/ }"; shift 2 ;;
+    --data) data="$2"; shift 2 ;;
+    --jobs) jobs="$2"; shift 2 ;;
+    *) echo "diagnosis_foreign.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+set_dir="$data/$set_name"
+[[ -f "$set_dir/truth.json" ]] || { echo "diagnosis_foreign.sh: no $set_dir/truth.json (make the set with bench/foreign/make_recordings.sh --set $set_name)" >&2; exit 2; }
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+source "$here/triaxcal_exe.sh"
+copy_triaxcal "$work/triaxcal"
+exe="$work/triaxcal"
+results="$here/results/diagnosis_foreign/$set_name"
+mkdir -p "$results"
+[[ -n "$cases" ]] || cases=$(python3 -c "import json,sys; print(' '.join(json.load(open(sys.argv[1]))['cases']))" "$set_dir/truth.json")
+catalog="rolling_resistance end_restraint cohesion grain_crushing"
+
+# run_case CASE LEAVE_OUT: diagnoses CASE's recordings (LEAVE_OUT: a catalog
+# entry to take out, or "") and prints the scored line.
+run_case() {
+  local case="$1" leave="$2" tag dir particles candidates=""
+  runs_made=$((runs_made + 1))
+  tag="c$runs_made"
+  dir="$work/$tag"
+  mkdir -p "$dir/rec"
+  cp "$set_dir/$case"/*.csv "$dir/rec/"
+  particles=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['cases'][sys.argv[2]]['particles'])" "$set_dir/truth.json" "$case")
+  if [[ -n "$leave" ]]; then
+    for c in $catalog; do [[ "$c" == "$leave" ]] || candidates+="${candidates:+, }\"$c\""; done
+  fi
+  {
+    printf '[study]\nname = "foreign-%s"\nkind = "diagnose"\nseeds = [1]\n' "$tag"
+    sed -e 's/^\[\(material\|specimen\|boundary\|test\)\]/[base.\1]/' \
+        -e "s/^particle_count = .*/particle_count = $particles/" "$here/designs/foreign_base.toml"
+    printf '\n[calibration]\nrecordings = "rec"\n'
+    printf 'free = { "material.sliding_friction" = [0.2, 0.9], "material.young_modulus_MPa" = [40.0, 400.0] }\n'
+    printf 'objective = "curves"\nbudget_runs = 33\n\n[diagnosis]\nbudget_runs = 160\nleading = 2\n'
+    [[ -n "$candidates" ]] && printf 'candidates = [%s]\n' "$candidates"
+  } > "$dir/design.toml"
+  local start end
+  start=$(date +%s)
+  "$exe" diagnose "$dir/design.toml" --db "$dir/runs.db" --jobs "$jobs" --out "$dir/out" >"$dir/log.txt" 2>"$dir/err.txt" || true
+  end=$(date +%s)
+  local label="$case${leave:+ (without $leave)}"
+  local saved="$results/${case}${leave:+_without_$leave}.json"
+  if [[ ! -f "$dir/out/diagnosis.json" ]]; then
+    echo "case=$label verdict=failed wall_s=$((end - start)) ($(tail -1 "$dir/err.txt"))"
+    echo "failed" >>"$work/verdicts.txt"
+    return
+  fi
+  cp "$dir/out/diagnosis.json" "$saved"
+  python3 - "$saved" "$set_dir/truth.json" "$case" "$leave" "$((end - start))" "$label" >>"$work/verdicts.txt" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1])); truth = json.load(open(sys.argv[2]))["cases"][sys.argv[3]]
+leave, wall, label = sys.argv[4], sys.argv[5], sys.argv[6]
+got = j["missing_physics"]; effect = truth["effect"]
+equivalents = j.get("equivalent_explanations") or []
+before, after = j["rmse_before"], j["rmse_after"]
+if effect == "none":
+    right = "none"
+elif truth.get("in_catalog") and not leave:
+    right = effect
+else:
+    right = "unexplained"
+named = right not in ("none", "unexplained")
+if got == right and (not named or after <= 0.7 * before):
+    verdict = "correct"
+elif got == "none" and effect != "none":
+    verdict = "none_for_effect"
+elif got not in ("none", "unexplained") and right == "unexplained" and len(equivalents) > 1:
+    verdict = "equivalent"
+elif got not in ("none", "unexplained"):
+    verdict = "wrong_name"
+else:
+    verdict = "other"
+print(verdict)
+print(f"case={label} truth={effect} right={right} diagnosed={got} verdict={verdict} rmse_before={before:.4f} "
+      f"rmse_after={after:.4f} equivalent={','.join(equivalents) or '-'} runs_used={j['runs_used']} wall_s={wall}",
+      file=sys.stderr)
+PY
+}
+
+start_all=$(date +%s)
+runs_made=0
+: >"$work/verdicts.txt"
+for case in $cases; do
+  run_case "$case" "" 2>&1
+  in_catalog=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['cases'][sys.argv[2]].get('in_catalog') or '')" "$set_dir/truth.json" "$case")
+  if [[ "$in_catalog" == True ]]; then run_case "$case" "$case" 2>&1; fi
+done
+end_all=$(date +%s)
+total=$(wc -l <"$work/verdicts.txt")
+count() { grep -cx "$1" "$work/verdicts.txt" || true; }
+echo "correct=$(count correct)/$total wrong_name=$(count wrong_name) equivalent=$(count equivalent) none_for_effect=$(count none_for_effect) wall_s=$((end_all - start_all))"
