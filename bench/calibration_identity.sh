@@ -3,7 +3,7 @@
 # engine at a known truth, with another seed, at 50, 100 and 200 kPa, are
 # calibrated back with three free parameters (mu, mu_r, E), each
 # calibration into a fresh database. Specimens of 2 400 spheres: D/d50 =
-# 10.6, above the size warning's 10.
+# 10.5, above the size warning's 10.
 #
 # Part 1, truth A (bench/designs/calibration_truth.toml: mu 0.6, mu_r 0.15,
 # E 220 MPa), within 60 DEM runs: the surrogate mode against the direct mode
@@ -36,7 +36,7 @@
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 jobs=2
-[[ "${1:-}" == "--jobs" ]] && jobs="$2"
+[[ "${1:-}" == "--jobs" ]] && jobs="${2:?--jobs needs a number}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 source "$here/triaxcal_exe.sh"
@@ -59,12 +59,15 @@ calibrate() {
   fi
   local start end
   start=$(date +%s.%N)
+  # A calibration with no answer exits non-zero: its figures then read "none".
   "$exe" calibrate "$design" --db "$dir/$mode.db" --jobs "$jobs" "${args[@]}" --out "$dir/$mode" \
-    >"$dir/$mode.log" 2>"$dir/$mode.err"
+    >"$dir/$mode.log" 2>"$dir/$mode.err" || true
   end=$(date +%s.%N)
   wall[$tag]=$(awk -v a="$start" -v b="$end" 'BEGIN { printf "%.1f", b - a }')
-  read -r used[$tag] misfit[$tag] scatter[$tag] to_tol[$tag] steps_to_tol[$tag] < <(python3 - "$dir/$mode/calibration.json" "${truth_misfit[$truth]}" <<'PY'
-import json, sys
+  read -r "used[$tag]" "misfit[$tag]" "scatter[$tag]" "to_tol[$tag]" "steps_to_tol[$tag]" < <(python3 - "$dir/$mode/calibration.json" "${truth_misfit[$truth]}" <<'PY'
+import json, os, sys
+if not os.path.exists(sys.argv[1]):
+    print("0 none 0 none none"); sys.exit(0)
 j = json.load(open(sys.argv[1])); tol = float(sys.argv[2])
 runs, steps, reached = 0, 0.0, None
 for e in j["history"]:
@@ -76,6 +79,7 @@ print(j["runs_used"], j["misfit"]["overall"], j["misfit"]["replicate_scatter"] o
       reached[0] if reached else "none", f"{reached[1]:.4g}" if reached else "none")
 PY
 )
+  [[ -f "$dir/$mode/calibration.json" ]] || { echo "truth=$truth mode=$mode: no answer ($(tail -1 "$dir/$mode.err"))"; return; }
   cp "$dir/$mode/calibration.json" "$here/results/calibration_identity_${truth}_${mode}.json"
   echo "truth=$truth mode=$mode runs_used=${used[$tag]} runs_to_tolerance=${to_tol[$tag]}" \
        "particle_steps_to_tolerance=${steps_to_tol[$tag]} wall_s=${wall[$tag]} verified_misfit=${misfit[$tag]}" \
@@ -100,6 +104,8 @@ for truth in A B; do
       "$here/designs/calibration_truth.toml" >"$dir/truth.toml"
   cp "$here/designs/calibration_identity.toml" "$dir/design.toml"
   sed 's/^\[calibration\]$/[calibration]\nlow_fidelity_particles = 400/' "$dir/design.toml" >"$dir/design_multi.toml"
+  grep -q '^low_fidelity_particles = 400$' "$dir/design_multi.toml" ||
+    { echo "calibration_identity.sh: no [calibration] line in the design to add low_fidelity_particles to" >&2; exit 2; }
   "$exe" conceal "$dir/truth.toml" --effect none --pressures 50,100,200 --seed 11 \
     --particles 2400 --out "$dir/rec" >/dev/null
   # The truth's misfit (runs stored in a scratch database, not counted).

@@ -15,6 +15,9 @@
 #   in-catalog effect             its name (and rmse_after <= 0.7 rmse_before)
 #   leave-one-out, off-catalog    unexplained; a name that lists
 #                                 equivalent_explanations counts `equivalent`
+# (also where the right name is among those listed); the right name with
+# the misfit down by less than 30 % counts `weak_fit`, `unexplained` where
+# a name or none was right `other`.
 # wrong_name: a catalog name where another answer was right and it does not
 # say it is one of several (the worst error); none_for_effect: "none" where
 # an effect is hidden. Thresholds are never set on the test set (the
@@ -93,7 +96,9 @@ j = json.load(open(sys.argv[1])); truth = json.load(open(sys.argv[2]))["cases"][
 leave, wall, label = sys.argv[4], sys.argv[5], sys.argv[6]
 got = j["missing_physics"]; effect = truth["effect"]
 equivalents = j.get("equivalent_explanations") or []
-before, after = j["rmse_before"], j["rmse_after"]
+nan = float("nan")
+before = j["rmse_before"] if isinstance(j.get("rmse_before"), (int, float)) else nan
+after = j["rmse_after"] if isinstance(j.get("rmse_after"), (int, float)) else nan
 if effect == "none":
     right = "none"
 elif truth.get("in_catalog") and not leave:
@@ -103,14 +108,16 @@ else:
 named = right not in ("none", "unexplained")
 if got == right and (not named or after <= 0.7 * before):
     verdict = "correct"
+elif got == right:
+    verdict = "weak_fit"  # the right name, the misfit down by less than 30 %
 elif got == "none" and effect != "none":
     verdict = "none_for_effect"
-elif got not in ("none", "unexplained") and right == "unexplained" and len(equivalents) > 1:
-    verdict = "equivalent"
+elif got not in ("none", "unexplained") and len(equivalents) > 1 and (right == "unexplained" or right in equivalents):
+    verdict = "equivalent"  # a name that says it is one of several the tests cannot tell apart
 elif got not in ("none", "unexplained"):
     verdict = "wrong_name"
 else:
-    verdict = "other"
+    verdict = "other"  # unexplained where a name or none was right
 print(verdict)
 print(f"case={label} truth={effect} right={right} diagnosed={got} verdict={verdict} rmse_before={before:.4f} "
       f"rmse_after={after:.4f} equivalent={','.join(equivalents) or '-'} runs_used={j['runs_used']} wall_s={wall}",

@@ -108,6 +108,26 @@ void run(const CalibrateArgs& a) {
   if (a.mode == "surrogate") spec.mode = study::calibration::Mode::surrogate;
   if (a.budget > 0) spec.budget_runs = a.budget;
   if (!a.holdout_kPa.empty()) study::calibration::hold_out_pressures(spec, a.holdout_kPa);
+  // The command line's overrides are checked as the design's keys are.
+  if (spec.mode == study::calibration::Mode::direct && spec.low_fidelity_particles > 0)
+    throw engine::InputError("--mode direct: the design's calibration.low_fidelity_particles needs the surrogate mode");
+  {
+    int fitted = 0;
+    for (const auto& t : spec.targets) fitted += t.held_out ? 0 : 1;
+    const int per_point = fitted * static_cast<int>(design.seeds.size());
+    if (spec.budget_runs < per_point)
+      throw engine::InputError(fmt::format("a budget of {} runs is less than one point's {} runs ({} fitted tests x {} "
+                                           "seeds)",
+                                           spec.budget_runs, per_point, fitted, design.seeds.size()));
+  }
+  // A held-out calibration is stored as its own study, so that it never
+  // replaces the design's own calibration (what `triaxcal report` and the
+  // diagnosis read).
+  std::string study_name = design.name;
+  if (!a.holdout_kPa.empty()) {
+    study_name += "-holdout";
+    for (double p : a.holdout_kPa) study_name += fmt::format("-{:g}kPa", p);
+  }
   const int jobs = a.jobs > 0 ? a.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
   if (a.dry_run) {
@@ -133,7 +153,7 @@ void run(const CalibrateArgs& a) {
   char host[256] = {};
   if (gethostname(host, sizeof host - 1) == 0) options.host = host;
   study::ThreadExecutor executor(jobs);
-  study::calibration::DbEvaluator evaluator(design, spec, db, executor, options, design.name);
+  study::calibration::DbEvaluator evaluator(design, spec, db, executor, options, study_name);
 
   if (!a.evaluate.empty()) {
     evaluate_point(a, design, spec, evaluator);
@@ -153,9 +173,9 @@ void run(const CalibrateArgs& a) {
   // but the runs themselves, so running again goes on from them.
   stop_if_interrupted(kInterruptedMessage);
   const std::string json = study::calibration::result_json(spec, result);
-  db.store_artifact(design.name, "calibration", "result", json);
+  db.store_artifact(study_name, "calibration", "result", json);
 
-  fmt::print("calibration {} ({} mode): {}\n", design.name, study::calibration::to_string(spec.mode),
+  fmt::print("calibration {} ({} mode): {}\n", study_name, study::calibration::to_string(spec.mode),
              result.stop_reason);
   for (std::size_t i = 0; i < result.best.size(); ++i)
     fmt::print("  {} = {:.5g}\n", result.free[i].key, result.best[i]);
@@ -183,7 +203,7 @@ void run(const CalibrateArgs& a) {
   if (!a.out.empty()) {
     std::filesystem::create_directories(a.out);
     reports::write_file_atomic((std::filesystem::path(a.out) / "calibration.json").string(), json);
-    const auto rep = reports::write_calibration_report(db, design.name, a.out);
+    const auto rep = reports::write_calibration_report(db, study_name, a.out);
     fmt::print("report: {}\n", rep.index_path);
     for (const auto& n : rep.notes) fmt::print("  note: {}\n", n);
   }

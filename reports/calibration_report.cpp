@@ -295,7 +295,11 @@ void draw_convergence(Figures& figs, const json& history) {
       ++without;
       continue;
     }
-    const std::string origin = text(e, "origin").empty() ? "unknown" : text(e, "origin");
+    // A small specimen's point (multi-fidelity) is its own series and never
+    // the best so far: only the design's specimens give answers.
+    const bool small = text(e, "fidelity") == "low";
+    const std::string origin =
+        (text(e, "origin").empty() ? "unknown" : text(e, "origin")) + (small ? " (small specimens)" : "");
     auto it = std::find(origins.begin(), origins.end(), origin);
     if (it == origins.end()) {
       origins.push_back(origin);
@@ -303,8 +307,8 @@ void draw_convergence(Figures& figs, const json& history) {
       it = origins.end() - 1;
     }
     blocks[static_cast<std::size_t>(it - origins.begin())] += fmt::format("{} {:.8g}\n", number, m);
-    best = std::min(best, m);
-    best_rows += fmt::format("{} {:.8g}\n", number, best);
+    if (!small) best = std::min(best, m);
+    if (std::isfinite(best)) best_rows += fmt::format("{} {:.8g}\n", number, best);
     if (!(m > 0.0)) positive = false;
     ++points;
   }

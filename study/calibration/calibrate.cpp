@@ -298,14 +298,17 @@ class Loop {
       const auto centre = anchor();
       const auto best = centre ? to_coded(spec_.free, *centre) : std::vector<double>(spec_.free.size(), 0.0);
       if (!centre || !sur.fit(r_.history, best, radius)) {
+        // On the design's specimens: the small ones had their share (at
+        // most half the points), and where they failed, more of them would
+        // not help.
         log("too few successful points for a surrogate: one more space-filling point");
         std::vector<std::vector<double>> cand = latin_hypercube(64, k_, rng());
         const auto next = farthest(cand, coded_points());
-        if (!steps_allow(from_coded(spec_.free, next), 0.0, exploring())) {
+        if (!steps_allow(from_coded(spec_.free, next))) {
           stop_for_steps(next);
           break;
         }
-        evaluate({next}, "space-filling", exploring());
+        evaluate({next}, "space-filling");
         continue;
       }
       r_.surrogate = sur.description();
@@ -357,7 +360,16 @@ class Loop {
       log(fmt::format("      surrogate predicted {:.4f}, DEM gave {:.4f}; trust radius {:.3f}", predicted, got, radius));
       const double promised = predicted_at_best - predicted;
       const double achieved = before - got;
-      if (first_verification) continue;
+      if (first_verification) {
+        // The first verification sets the best (or, failed, counts as no
+        // progress); the trust region stays.
+        if (!std::isfinite(got) && ++stall >= spec_.patience) {
+          r_.converged = true;
+          r_.stop_reason = fmt::format("no verification succeeded in {} tries", spec_.patience);
+          break;
+        }
+        continue;
+      }
       if (origin == "surrogate") {
         if (std::isfinite(got) && promised > 0.0 && achieved >= 0.5 * promised && got < before)
           radius = std::min(1.0, 2.0 * radius);

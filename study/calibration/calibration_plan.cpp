@@ -110,7 +110,9 @@ CalibrationPlan plan_runs(const Design& design, const CalibrationSpec& spec, con
   // else 4 (k + 1)) run first, on the small specimens.
   if (spec.low_fidelity_particles > 0 && spec.mode == Mode::surrogate) {
     const int points = spec.initial_samples > 0 ? spec.initial_samples : 4 * (static_cast<int>(spec.free.size()) + 1);
-    const int left = std::max(0, plan.budget_runs - replicate_runs) / plan.runs_per_point;
+    int held_out = 0;
+    for (const auto& t : spec.targets) held_out += t.held_out ? static_cast<int>(seeds.size()) : 0;
+    const int left = std::max(0, plan.budget_runs - replicate_runs - held_out) / plan.runs_per_point;
     plan.low_fidelity_runs = std::min(points, left / 2) * plan.runs_per_point;  // half the points left at most
   }
   for (int r = 0; r < plan.budget_runs; ++r) {
@@ -132,9 +134,12 @@ CalibrationPlan plan_runs(const Design& design, const CalibrationSpec& spec, con
     plan.particle_steps += plan.runs.back().particle_steps();
   }
 
+  // On the design's specimens (the small ones of a multi-fidelity plan aside).
   plan.run_particle_steps_min = std::numeric_limits<double>::infinity();
   plan.run_particle_steps_max = 0.0;
-  if (!plan.runs.empty()) plan.run_particle_steps_min = plan.run_particle_steps_max = plan.runs.front().particle_steps();
+  if (plan.runs.size() > static_cast<std::size_t>(plan.low_fidelity_runs))
+    plan.run_particle_steps_min = plan.run_particle_steps_max =
+        plan.runs[static_cast<std::size_t>(plan.low_fidelity_runs)].particle_steps();
   for (const auto& coded : extreme_points(spec.free.size())) {
     const auto values = from_coded(spec.free, coded);
     for (int t : fitted) {

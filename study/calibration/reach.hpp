@@ -8,7 +8,8 @@
 // bar is one run's packing scatter, from the replicate runs at the answer:
 // with runs at n >= 2 seeds there, the sample standard deviation of the
 // response at each pressure, and sqrt(sd_low^2 + sd_high^2) for a
-// difference (NaN without replicates).
+// difference, the two pressures' packings being independent (NaN without
+// replicates).
 #include <string>
 #include <vector>
 

@@ -82,7 +82,9 @@ bool CurveSurrogate::fit(const std::vector<Evaluation>& evaluations, const std::
   // told from the surface itself, and the small specimens' surface stands
   // for both.
   const int high_points = points_ - low_points_;
-  fidelity_terms_ = low_points_ == 0 || high_points == 0 ? 0 : high_points >= k + 3 ? 1 + k : 1;
+  fidelity_terms_ = low_points_ == 0 || high_points == 0         ? 0
+                    : high_points >= k + 3 && low_points_ >= k + 1 ? 1 + k
+                                                                  : 1;
 
   // As many terms as the points support with a few degrees of freedom to
   // spare for the noise: full quadratic, then squares without

@@ -148,6 +148,15 @@ std::string telling_apart(const CandidateMeasurements& a, const CandidateMeasure
   std::size_t at = 0;
   for (std::size_t i = 0; i < sa.size(); ++i)
     if (std::abs(sa[i].second - sb[i].second) > std::abs(sa[at].second - sb[at].second)) at = i;
+  // With two pressures the shares are complements, so the two ends differ
+  // alike: each effect grows toward its own end.
+  const auto gap = [&](std::size_t i) { return std::abs(sa[i].second - sb[i].second); };
+  if (sa.size() > 1 && std::abs(gap(0) - gap(sa.size() - 1)) <= 1e-9 * std::max(1.0, gap(0)) && gap(0) > 0.0) {
+    const bool a_low = sa.front().second > sb.front().second;
+    return fmt::format("a test beyond the tested range: below {:g} kPa, where {}'s effect is the larger share of its "
+                       "signature, or above {:g} kPa, where {}'s is",
+                       sa.front().first, a_low ? a.name : b.name, sa.back().first, a_low ? b.name : a.name);
+  }
   const std::string larger = sa[at].second >= sb[at].second ? a.name : b.name;
   const double p = sa[at].first;
   if (at == 0 && sa.size() > 1)

@@ -166,7 +166,9 @@ struct DecisionInput {
 // beyond it, so the test is one beyond that end (below the lowest or above
 // the highest pressure; at a middle pressure, one there with an
 // unload-reload loop, the small-strain stiffness being the curves' part
-// three pressures do not sample apart). Empty without signatures.
+// three pressures do not sample apart). With two pressures the shares are
+// complements and both ends part alike: a test beyond either end, each
+// effect growing toward its own. Empty without signatures.
 std::string telling_apart(const CandidateMeasurements& a, const CandidateMeasurements& b);
 
 struct Decision {

@@ -100,9 +100,8 @@ MismatchMap mismatch_map(const std::vector<MismatchInput>& tests);
 // colour of the heat map; |bias_ratio| > 1 means the bias is significant.
 double significance_threshold(const MismatchCell& cell);
 // Whether |bias| or rmse exceeds `multiplier` times the cell's standard
-// deviation sqrt(scatter^2 + noise_floor^2) (significant is this at 2;
-// rule b of the diagnosis asks at its family-wise multiplier,
-// decision_rules.hpp).
+// deviation sqrt(scatter^2 + noise_floor^2): `significant` is this at 2
+// (the heat map's flag; rule b asks cell_test, below).
 bool beyond(const MismatchCell& cell, double multiplier);
 
 // Rule b's test of one cell of a candidate's map (decision_rules.hpp). The

@@ -407,9 +407,14 @@ TEST_CASE("a multi-fidelity calibration explores on small specimens and answers 
   for (const auto& e : r.history) {
     if (e.origin == "space-filling") CHECK(e.fidelity == Fidelity::low);
     if (e.fidelity == Fidelity::low) ++low_points;
-    else if (std::isfinite(e.misfit)) CHECK(r.best_misfit <= e.misfit);
   }
   CHECK(low_points == 16);
+  // The answer is a point verified on the design's specimens, whatever a
+  // small specimen scored.
+  const auto answer = std::find_if(r.history.begin(), r.history.end(), [&](const Evaluation& e) {
+    return e.values == r.best && e.fidelity == Fidelity::high && e.misfit == r.best_misfit;
+  });
+  CHECK(answer != r.history.end());
   CHECK(r.runs_used <= spec.budget_runs);
   // The answer is the large specimens' truth, not the small ones' biased
   // optimum (mu 15 % lower, E 15 % higher there).

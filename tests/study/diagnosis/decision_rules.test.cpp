@@ -217,4 +217,11 @@ TEST_CASE("two candidates that both qualify are equivalent explanations, with th
   auto other = rolling;
   other.signature_energy = {{piece("q/sigma3", 50), 4.0}, {piece("q/sigma3", 200), 2.5}, {piece("q/sigma3", 400), 1.0}};
   CHECK_THAT(telling_apart(other, middle), Catch::Matchers::Contains("unload-reload loop in a test at 200 kPa"));
+  // Two pressures: the shares are complements, both ends part alike.
+  auto low_effect = rolling, high_effect = crushing;
+  low_effect.signature_energy = {{piece("q/sigma3", 50), 3.0}, {piece("q/sigma3", 200), 1.0}};
+  high_effect.signature_energy = {{piece("q/sigma3", 50), 1.0}, {piece("q/sigma3", 200), 3.0}};
+  const std::string two = telling_apart(high_effect, low_effect);
+  CHECK_THAT(two, Catch::Matchers::Contains("below 50 kPa, where rolling_resistance's effect"));
+  CHECK_THAT(two, Catch::Matchers::Contains("above 200 kPa, where grain_crushing's is"));
 }
