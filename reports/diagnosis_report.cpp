@@ -22,6 +22,12 @@ namespace {
 std::string num(double v, const char* f = "{:.4f}") { return std::isfinite(v) ? fmt::format(fmt::runtime(f), v) : "-"; }
 
 // Per-test misfit of a calibration's answer (fitted and held-out tests).
+std::string joined_cells(const std::vector<std::string>& cells) {
+  std::string s;
+  for (const auto& c : cells) s += (s.empty() ? "" : "; ") + c;
+  return s;
+}
+
 std::string misfit_of(const study::calibration::CalibrationResult& r, double p) {
   for (const auto& run : r.best_runs)
     if (run.ok && std::abs(run.curve.confining_pressure_kPa - p) < 1e-9 * p) return num(run.misfit.total);
@@ -65,6 +71,16 @@ ReportResult write_diagnosis_report(const DiagnosisResult& r, const std::string&
     if (r.chosen) s.table(parameter_table("diagnosis_chosen", "calibrated value", *r.chosen), false);
   }
 
+  if (r.best_partial_calibration) {
+    // An unexplained answer still says how far the best candidate got: its
+    // fitted values here, its curves beside the base answer's below.
+    Section& s = doc.body.subsection("The best partial explanation (not named)");
+    s.paragraph(fmt::format("{} gains {} of the misfit, modelled, but is not named: {}", r.best_partial,
+                            num(r.best_partial_gain), plain_text(r.conclusion)));
+    if (!r.remaining_mismatch.empty()) s.paragraph("Cells that remain: " + plain_text(joined_cells(r.remaining_mismatch)) + ".");
+    s.table(parameter_table("diagnosis_best_partial", "calibrated value", *r.best_partial_calibration), false);
+  }
+
   {
     Section& s = doc.body.subsection("Base calibration");
     s.table(parameter_table("diagnosis_base", "value", r.base), false);
@@ -75,10 +91,17 @@ ReportResult write_diagnosis_report(const DiagnosisResult& r, const std::string&
   std::string why;
   {
     Section& s = doc.body.subsection("Fit before and after, per test");
+    const auto* partial = r.best_partial_calibration ? &*r.best_partial_calibration : nullptr;
     Table t{"diagnosis_fit", "", {"sigma3 (kPa)", "misfit before", "misfit after"}, {}, {true, true, true}};
-    for (const auto& tc : r.curves)
+    if (partial) {
+      t.headers.push_back("misfit with " + r.best_partial + " (not named)");
+      t.numeric.push_back(true);
+    }
+    for (const auto& tc : r.curves) {
       t.rows.push_back({fmt::format("{:g}", tc.confining_pressure_kPa), misfit_of(r.base, tc.confining_pressure_kPa),
                         r.chosen ? misfit_of(*r.chosen, tc.confining_pressure_kPa) : "-"});
+      if (partial) t.rows.back().push_back(misfit_of(*partial, tc.confining_pressure_kPa));
+    }
     s.table(t, false);
     if (options.figures) {
       std::vector<OverlayTest> tests;
@@ -88,6 +111,7 @@ ReportResult write_diagnosis_report(const DiagnosisResult& r, const std::string&
         o.curves.push_back({"recorded", tc.recorded});
         o.curves.push_back({"before", tc.before});
         if (tc.has_after) o.curves.push_back({"after", tc.after});
+        if (tc.has_partial) o.curves.push_back({"best partial: " + r.best_partial, tc.partial});
         tests.push_back(o);
       }
       const auto figs = draw_overlay_figure(plotter, tests, "diagnosis_fit", why);

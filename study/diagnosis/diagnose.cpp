@@ -712,17 +712,32 @@ class Driver {
       r_.chosen = std::move(results[at]);
       r_.rmse_after = rc.misfit_after;
       for (auto& tc : r_.curves)
-        for (const auto& run : r_.chosen->best_runs)
-          if (run.ok && base_.targets[static_cast<std::size_t>(run.target)].confining_pressure_kPa == tc.confining_pressure_kPa) {
-            tc.after = run.curve;
-            tc.has_after = true;
-            break;
-          }
+        if (const auto* curve = best_curve_at(*r_.chosen, tc.confining_pressure_kPa)) {
+          tc.after = *curve;
+          tc.has_after = true;
+        }
     }
     if (decision_.best_partial >= 0) {
-      r_.best_partial = judged[static_cast<std::size_t>(decision_.best_partial)]->name;
+      RankedCandidate& rc = *judged[static_cast<std::size_t>(decision_.best_partial)];
+      r_.best_partial = rc.name;
       r_.best_partial_gain = in.modelled[static_cast<std::size_t>(decision_.best_partial)].second.gain;
+      const auto at = static_cast<std::size_t>(std::find(leading.begin(), leading.end(), &rc) - leading.begin());
+      r_.best_partial_calibration = std::move(results[at]);
+      for (auto& tc : r_.curves)
+        if (const auto* curve = best_curve_at(*r_.best_partial_calibration, tc.confining_pressure_kPa)) {
+          tc.partial = *curve;
+          tc.has_partial = true;
+        }
     }
+  }
+
+  // The curve of a calibration's answer at a fitted confining pressure
+  // (its first successful best run there), or null.
+  const engine::TestCurve* best_curve_at(const calibration::CalibrationResult& c, double pressure_kPa) const {
+    for (const auto& run : c.best_runs)
+      if (run.ok && base_.targets[static_cast<std::size_t>(run.target)].confining_pressure_kPa == pressure_kPa)
+        return &run.curve;
+    return nullptr;
   }
 
   // The findings that count against an answer, for the declared class

@@ -84,6 +84,9 @@ struct DiagnosisResult {
   std::string telling_apart;
   std::string best_partial;              // the best candidate's name when unexplained (empty: none modelled)
   double best_partial_gain = 0.0;
+  // Its calibration, so that the report can show how far it got (issue 15:
+  // "with the best candidate's partial gain and the cells that remain").
+  std::optional<calibration::CalibrationResult> best_partial_calibration;
   std::vector<calibration::BoundExtension> base_bound_extensions;  // by the diagnosis, before any candidate
   calibration::CalibrationResult base;   // the base calibration
   std::vector<std::string> base_on_bound;  // keys of the final base answer on a bound (calibration::keys_on_bound)
@@ -101,11 +104,12 @@ struct DiagnosisResult {
   int runs_used = 0;
   bool budget_exhausted = false;
   std::vector<std::string> notes;
-  // Curves for the report, per fitted test: recorded, base answer, chosen answer.
+  // Curves for the report, per fitted test: recorded, base answer, chosen
+  // answer, and when unexplained the best partial candidate's answer.
   struct TestCurves {
     double confining_pressure_kPa = 0.0;
-    engine::TestCurve recorded, before, after;
-    bool has_after = false;
+    engine::TestCurve recorded, before, after, partial;
+    bool has_after = false, has_partial = false;
   };
   std::vector<TestCurves> curves;
 };
