@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # The diagnosis on recordings made by another engine (issue 15, item 5):
 # LIGGGHTS 3.8 recordings (bench/foreign/make_recordings.sh) of a control,
-# each catalog effect LIGGGHTS can make and two effects the catalog does
-# not hold (a linear contact law, lateral wall friction), at 50, 100 and
-# 200 kPa, in a tuning set and a test set with other
-# seeds and hidden values (bench/data/foreign/<set>/, truth.json beside).
+# each catalog effect LIGGGHTS can make and three effects the catalog does
+# not hold (a linear contact law, lateral wall friction, soft fine grains),
+# at 50, 100 and 200 kPa, in a tuning set and a test set with other seeds
+# and hidden values (bench/data/foreign/<set>/, truth.json beside).
 # Each case's recordings are copied to a neutral folder name and diagnosed
 # with bench/designs/foreign_base.toml as the base (mu and E free), not told
 # the case. Each in-catalog effect is diagnosed twice: with the whole
@@ -27,7 +27,7 @@
 # Usage: bench/diagnosis_foreign.sh [--set test|tuning] [--cases a,b] [--data DIR] [--jobs N]
 #   --cases: a part of the cases (truth.json's: control, rolling_resistance,
 #   cohesion, end_restraint, linear_contact, a second hidden value of each
-#   in-catalog effect, <effect>_2, lateral_friction; an
+#   in-catalog effect, <effect>_2, lateral_friction, soft_fines; an
 #   in-catalog case runs with its leave-one-out run, which takes the case's
 #   effect out);
 #   each part should stay within about two hours on 2 cores.

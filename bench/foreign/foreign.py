@@ -10,6 +10,7 @@ a `# walls xmin xmax ymin ymax zmin zmax` header), in LIGGGHTS' frame
   foreign.py cases                        the case names, one a line
   foreign.py count CASE RATIO             spheres for D/d50 = RATIO
   foreign.py hd CASE                      the case's H/D
+  foreign.py types CASE                   the case's LIGGGHTS atom types (3, or 4 with soft spheres)
   foreign.py loose N HD SEED OUT          a loose random packing (solid fraction 0.33)
   foreign.py prep-steps LOOSE DT VMAX     consolidation steps for a loose packing
   foreign.py model CASE SET OUT           the case's LIGGGHTS model file
@@ -80,6 +81,13 @@ CASES = {
     # the platens smooth).
     'lateral_friction': {'hd': 2.0, 'effect': 'lateral_friction', 'catalog': False,
                          'values': {'tuning': {'lateral_friction': 0.15}, 'test': {'lateral_friction': 0.25}}},
+    # A second one (README.md): the finer grains of a softer mineral, every
+    # sphere below a diameter (by number, (d - 1 mm) / 1 mm of them) with a
+    # lower Young's modulus, through consolidation and shear alike. One E
+    # cannot be both grains' stiffness.
+    'soft_fines': {'hd': 2.0, 'effect': 'soft_fines', 'catalog': False,
+                   'values': {'tuning': {'soft_below_diameter_mm': 1.4, 'soft_young_modulus_MPa': 40.0},
+                              'test': {'soft_below_diameter_mm': 1.5, 'soft_young_modulus_MPa': 25.0}}},
 }
 # linear_contact: constant normal stiffness kn of a mean pair (d = 1.5 mm),
 # per set [N/m]; the characteristic velocity giving it is derived below.
@@ -124,7 +132,19 @@ def hidden(case, set_name):
     if effect(case) == 'linear_contact':
         kn = LINEAR_KN['tuning' if set_name not in LINEAR_KN else set_name]
         v = {'characteristic_velocity_m_s': hooke_velocity(kn), 'kn_mean_pair_N_m': kn}
+    if effect(case) == 'soft_fines':
+        d = v['soft_below_diameter_mm']
+        # Diameters uniform by number in [1, 2] mm: a share d - 1 of the
+        # spheres, (d^4 - 1) / 15 of the mass.
+        v['soft_share_by_number'] = round(d - 1.0, 4)
+        v['soft_share_by_mass'] = round((d ** 4 - 1.0) / 15.0, 4)
     return v
+
+
+def atom_types(case):
+    """Atom types of the case's LIGGGHTS runs: 1 spheres, 2 lateral walls,
+    3 platens, and 4 the soft spheres of soft_fines."""
+    return 4 if effect(case) == 'soft_fines' else 3
 
 
 def mean_contact(p, porosity=0.38, coordination=5.0):
@@ -219,11 +239,27 @@ def model(case, set_name, out):
     mup = v.get('platen_friction', 0.0)
     mul = v.get('lateral_friction', 0.0)
     lines = ['# LIGGGHTS model file written by bench/foreign/foreign.py',
-             'variable MU  index %g' % MU, 'variable MUP index %g' % mup, 'variable MUL index %g' % mul,
-             'fix pE  all property/global youngsModulus peratomtype %g %g %g' % (E, E, E),
-             'fix pnu all property/global poissonsRatio peratomtype %g %g %g' % (NU, NU, NU),
-             'fix pe  all property/global coefficientRestitution peratomtypepair 3 ' + ' '.join(['%g' % RESTITUTION] * 9),
-             'fix pmu all property/global coefficientFriction peratomtypepair 3 ${MU} ${MUL} ${MUP} ${MUL} 0 0 ${MUP} 0 0']
+             'variable MU  index %g' % MU, 'variable MUP index %g' % mup, 'variable MUL index %g' % mul]
+    if effect(case) == 'soft_fines':
+        # Type 4: the spheres below the diameter (by mass, rho 2650, the
+        # data file's density), softer and otherwise type 1's.
+        r = 0.5e-3 * v['soft_below_diameter_mm']
+        lines += ['variable softfine atom "mass < %.9e"' % (RHO * 4.0 / 3.0 * math.pi * r ** 3),
+                  'group softfines variable softfine', 'set group softfines type 4']
+        es = 1e6 * v['soft_young_modulus_MPa']
+        lines += ['fix pE  all property/global youngsModulus peratomtype %g %g %g %g' % (E, E, E, es),
+                  'fix pnu all property/global poissonsRatio peratomtype %g %g %g %g' % (NU, NU, NU, NU),
+                  'fix pe  all property/global coefficientRestitution peratomtypepair 4 ' +
+                  ' '.join(['%g' % RESTITUTION] * 16),
+                  'fix pmu all property/global coefficientFriction peratomtypepair 4 ${MU} ${MUL} ${MUP} ${MU} '
+                  '${MUL} 0 0 ${MUL} ${MUP} 0 0 ${MUP} ${MU} ${MUL} ${MUP} ${MU}']
+    else:
+        lines += ['fix pE  all property/global youngsModulus peratomtype %g %g %g' % (E, E, E),
+                  'fix pnu all property/global poissonsRatio peratomtype %g %g %g' % (NU, NU, NU),
+                  'fix pe  all property/global coefficientRestitution peratomtypepair 3 ' +
+                  ' '.join(['%g' % RESTITUTION] * 9),
+                  'fix pmu all property/global coefficientFriction peratomtypepair 3 ${MU} ${MUL} ${MUP} ${MUL} 0 0 '
+                  '${MUP} 0 0']
     style = 'hertz tangential history'
     if effect(case) == 'rolling_resistance':
         lines.append('fix pmr all property/global coefficientRollingFriction peratomtypepair 3 %g 0 0 0 0 0 0 0 0'
@@ -372,7 +408,8 @@ def table():
         model = {'none': 'hertz tangential history', 'rolling_resistance': '+ rolling_friction epsd2',
                  'cohesion': '+ cohesion sjkr', 'end_restraint': 'platens (type 3) friction, H/D 1',
                  'linear_contact': 'hooke tangential history',
-                 'lateral_friction': 'lateral walls (type 2) friction in shear, platens smooth'}[effect(case)]
+                 'lateral_friction': 'lateral walls (type 2) friction in shear, platens smooth',
+                 'soft_fines': 'spheres below a diameter softer (type 4)'}[effect(case)]
         print('| %s | %s | %s | %s | %s |' % (case, model, probe, cells[0], cells[1]))
 
 
@@ -386,6 +423,8 @@ def main(argv):
         print(count(a[0], float(a[1])))
     elif cmd == 'hd':
         print('%g' % CASES[a[0]]['hd'])
+    elif cmd == 'types':
+        print(atom_types(a[0]))
     elif cmd == 'loose':
         loose(int(a[0]), float(a[1]), int(a[2]), a[3])
     elif cmd == 'prep-steps':

@@ -18,7 +18,7 @@
 #   --set        which hidden values and seeds (foreign.py CASES, SET_SEEDS)
 #   --cases      cases to make (default all: foreign.py cases; control rolling_resistance
 #                cohesion end_restraint linear_contact, the _2 cases,
-#                lateral_friction; commas or spaces)
+#                lateral_friction, soft_fines; commas or spaces)
 #   --particles  spheres per specimen, every case (default: the count giving
 #                a width of --ratio d50, D/d50 = 10.2: 3,391 spheres at H/D = 2,
 #                1,696 at H/D = 1)
@@ -77,7 +77,7 @@ ci=0
 for c in $all_cases; do
   ci=$((ci + 1))
   case " $cases " in *" $c "*) ;; *) continue ;; esac
-  hd=$(fpy hd "$c")
+  hd=$(fpy hd "$c"); types=$(fpy types "$c")
   n="${particles:-$(fpy count "$c" "$ratio")}"
   dest="$out/$set_name/$c"; mkdir -p "$dest"
   seeds=""
@@ -88,7 +88,7 @@ for c in $all_cases; do
     t0=$(date +%s)
     # Consolidation of a loose packing to sigma3.
     fpy loose "$n" "$hd" "$seed" "$run/consolidate/loose.txt"
-    ppy liggghts-inputs "$run/consolidate/loose.txt" "$run/consolidate" 3 > /dev/null
+    ppy liggghts-inputs "$run/consolidate/loose.txt" "$run/consolidate" "$types" > /dev/null
     fpy model "$c" "$set_name" "$run/consolidate/model.in"
     nprep=$(fpy prep-steps "$run/consolidate/loose.txt" $dt $vmax)
     (cd "$run/consolidate" && liggghts -in "$here/consolidate.liggghts" -var SIG3 "${p}e3" -var MU $prep_mu \
@@ -97,7 +97,7 @@ for c in $all_cases; do
     packed=$(fpy packing "$run/consolidate/final.dump" "$run/consolidate/log.liggghts" "$run/shear/packing.txt" "${p}e3")
     t1=$(date +%s)
     # Shear, the case's model with the spheres' friction 0.5 and its platens.
-    ppy liggghts-inputs "$run/shear/packing.txt" "$run/shear" 3 > /dev/null
+    ppy liggghts-inputs "$run/shear/packing.txt" "$run/shear" "$types" > /dev/null
     fpy model "$c" "$set_name" "$run/shear/model.in"
     (cd "$run/shear" && liggghts -in "$root/bench/peers/shear.liggghts" -var USEMODEL 1 -var MODEL model.in \
        -var PTYPE 3 -var NSTEPS "$shear_steps" -var DT $dt -var THERMO $thermo -var SIG3 "${p}e3" \
