@@ -1,5 +1,6 @@
 #include "reports/diagnosis_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fmt/core.h>
@@ -21,13 +22,13 @@ using study::diagnosis::DiagnosisResult;
 namespace {
 std::string num(double v, const char* f = "{:.4f}") { return std::isfinite(v) ? fmt::format(fmt::runtime(f), v) : "-"; }
 
-// Per-test misfit of a calibration's answer (fitted and held-out tests).
-std::string joined_cells(const std::vector<std::string>& cells) {
+std::string joined(const std::vector<std::string>& items) {
   std::string s;
-  for (const auto& c : cells) s += (s.empty() ? "" : "; ") + c;
+  for (const auto& c : items) s += (s.empty() ? "" : "; ") + c;
   return s;
 }
 
+// Per-test misfit of a calibration's answer (fitted and held-out tests).
 std::string misfit_of(const study::calibration::CalibrationResult& r, double p) {
   for (const auto& run : r.best_runs)
     if (run.ok && std::abs(run.curve.confining_pressure_kPa - p) < 1e-9 * p) return num(run.misfit.total);
@@ -73,11 +74,26 @@ ReportResult write_diagnosis_report(const DiagnosisResult& r, const std::string&
 
   if (r.best_partial_calibration) {
     // An unexplained answer still says how far the best candidate got: its
-    // fitted values here, its curves beside the base answer's below.
+    // fitted values here, its curves beside the base answer's below, and
+    // the rules it failed and the cells its own map keeps significant
+    // (r.remaining_mismatch falls back on the base's cells when it keeps
+    // none, decision_rules.hpp).
     Section& s = doc.body.subsection("The best partial explanation (not named)");
-    s.paragraph(fmt::format("{} gains {} of the misfit, modelled, but is not named: {}", r.best_partial,
-                            num(r.best_partial_gain), plain_text(r.conclusion)));
-    if (!r.remaining_mismatch.empty()) s.paragraph("Cells that remain: " + plain_text(joined_cells(r.remaining_mismatch)) + ".");
+    const auto it = std::find_if(r.ranking.begin(), r.ranking.end(),
+                                 [&](const auto& c) { return c.name == r.best_partial; });
+    const auto* rc = it == r.ranking.end() ? nullptr : &*it;
+    s.paragraph(fmt::format("{}, modelled, lowers the misfit by {}{}, but is not named{}.", r.best_partial,
+                            num(r.best_partial_gain),
+                            rc && rc->misfit_after >= 0 ? " to " + num(rc->misfit_after) : std::string(),
+                            rc && rc->verdict && !rc->verdict->failed.empty()
+                                ? ": " + plain_text(joined(rc->verdict->failed))
+                                : std::string()));
+    if (rc && rc->measured) {
+      auto cells = rc->measured->remaining_cells;
+      cells.insert(cells.end(), rc->measured->new_cells.begin(), rc->measured->new_cells.end());
+      s.paragraph("Cells significant with it modelled, where its signature is largest or new: " +
+                  (cells.empty() ? std::string("none") : plain_text(joined(cells))) + ".");
+    }
     s.table(parameter_table("diagnosis_best_partial", "calibrated value", *r.best_partial_calibration), false);
   }
 

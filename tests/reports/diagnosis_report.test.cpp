@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <unistd.h>
 
@@ -59,7 +60,21 @@ DiagnosisResult unexplained_result() {
   r.best_partial = "cohesion";
   r.best_partial_gain = 0.05;
   r.best_partial_calibration = answer({{"material.sliding_friction", 0.61}, {"material.cohesion_kPa", 123.4}}, 2.5, 0.2);
-  r.remaining_mismatch = {"q/sigma3 pre-peak at 50 kPa"};
+  // The base's cell, which the report must not credit to the candidate.
+  r.remaining_mismatch = {"eps_v small strain at 200 kPa"};
+  study::diagnosis::RankedCandidate rc;
+  rc.name = "cohesion";
+  rc.recalibrated = true;
+  rc.misfit_after = 0.2;
+  rc.status = "ruled_out";
+  study::diagnosis::CandidateMeasurements m;
+  m.name = "cohesion";
+  m.remaining_cells = {"q/sigma3 pre-peak at 50 kPa"};
+  rc.measured = m;
+  study::diagnosis::CandidateVerdict v;
+  v.failed = {"misfit 0.2000 above the 95 % packing quantile 0.1000"};
+  rc.verdict = v;
+  r.ranking.push_back(rc);
   r.rmse_before = r.rmse_after = 0.25;
   for (double p : {50.0, 200.0}) {
     DiagnosisResult::TestCurves tc;
@@ -92,8 +107,14 @@ TEST_CASE("an unexplained diagnosis report shows the best partial candidate's va
   CHECK(md.find("123.4") != std::string::npos);  // its fitted cohesion
   CHECK(md.find("misfit with cohesion (not named)") != std::string::npos);
   CHECK(md.find("0.1600") != std::string::npos);  // its misfit at 200 kPa: 0.2 x 0.8
-  CHECK(md.find("q/sigma3 pre-peak at 50 kPa") != std::string::npos);
-  if (rep.notes.empty()) {  // gnuplot drew the figures
+  CHECK(md.find("lowers the misfit by 0.0500 to 0.2000, but is not named: misfit 0.2000 above the 95 % packing "
+                "quantile 0.1000") != std::string::npos);
+  CHECK(md.find("where its signature is largest or new: q/sigma3 pre-peak at 50 kPa.") != std::string::npos);
+  CHECK(md.find("eps_v small strain at 200 kPa") == std::string::npos);
+  const bool fit_figures_drawn = std::none_of(rep.notes.begin(), rep.notes.end(), [](const std::string& n) {
+    return n.rfind("fit figures:", 0) == 0;
+  });
+  if (fit_figures_drawn) {  // gnuplot is there
     const std::string svg = test_support::read_all(dir / "figures" / "diagnosis_fit_q.svg");
     CHECK(svg.find("best partial: cohesion") != std::string::npos);
   }

@@ -8,6 +8,8 @@
 // catalog, two leading candidates, at a larger size.)
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <filesystem>
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
@@ -217,5 +219,19 @@ TEST_CASE("leave-one-out: the hidden effect taken out of the catalog is unexplai
   // The answer keeps what is left: the base's significant cells or the best
   // candidate's remaining ones.
   CHECK_FALSE(r.remaining_mismatch.empty());
+  // A modelled best candidate comes with its own calibration and its curve
+  // at every fitted pressure, for the report (none modelled: neither).
+  CHECK(r.best_partial_calibration.has_value() == !r.best_partial.empty());
+  for (const auto& tc : r.curves) {
+    CHECK(tc.has_partial == !r.best_partial.empty());
+    CHECK_FALSE(tc.has_after);
+  }
+  if (r.best_partial_calibration) {
+    const auto& ranked = *std::find_if(r.ranking.begin(), r.ranking.end(),
+                                       [&](const auto& c) { return c.name == r.best_partial; });
+    REQUIRE(ranked.parameters.size() == r.best_partial_calibration->best.size());
+    for (std::size_t i = 0; i < ranked.parameters.size(); ++i)
+      CHECK(ranked.parameters[i].second == r.best_partial_calibration->best[i]);
+  }
   fs::remove_all(root);
 }
