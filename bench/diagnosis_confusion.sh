@@ -11,12 +11,14 @@
 # resistance on (epsd2, mu_r 0.3, the rolling_resistance entry's hidden value),
 # with mu_r free in its base calibration as in a real one.
 # Usage: bench/diagnosis_confusion.sh [--jobs N] [--particles N] [--height MM] [--young-modulus MPA]
-#          [--effects E1,E2,...]
+#          [--pressures P1,P2,..] [--strain EPS] [--effects E1,E2,...]
 #   --height: specimen height (default the base's 80 mm; 40 mm makes H/D = 1,
 #   the short specimen in which end restraint matters); --young-modulus: the
 #   base's E (default 100 MPa), its calibration bounds 0.4 to 4 times it
 #   (stiff grains, on which rolling resistance adds about as much strength
-#   at every pressure); --effects: a subset
+#   at every pressure); --pressures: the concealed tests' confining
+#   pressures in kPa (default conceal's 50,200,400); --strain: the final
+#   axial strain of every test (default the base's 0.08); --effects: a subset
 #   of none and the catalog's names (`triaxcal diagnose --list`).
 # Environment: TRIAXCAL_EXE (bench/triaxcal_exe.sh).
 # Last line: correct=K/N control_flagged=yes|no min_rmse_reduction_percent=R runs_total=N wall_s=S
@@ -27,6 +29,8 @@ particles=""
 height=""
 modulus=""
 effects_arg=""
+pressures=""
+strain=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --jobs) jobs="$2"; shift 2 ;;
@@ -34,6 +38,8 @@ while [[ $# -gt 0 ]]; do
     --height) height="$2"; shift 2 ;;
     --young-modulus) modulus="$2"; shift 2 ;;
     --effects) effects_arg="$2"; shift 2 ;;
+    --pressures) pressures="$2"; shift 2 ;;
+    --strain) strain="$2"; shift 2 ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -48,6 +54,9 @@ cp "$here/designs/diagnosis_base.toml" "$work/base.toml"
 [[ -n "$particles" ]] && sed -i "s/^particle_count = .*/particle_count = $particles/" "$work/base.toml"
 [[ -n "$height" ]] && sed -i "s/^height_mm = .*/height_mm = $height/" "$work/base.toml"
 [[ -n "$modulus" ]] && sed -i "s/^young_modulus_MPa = .*/young_modulus_MPa = $modulus/" "$work/base.toml"
+[[ -n "$strain" ]] && sed -i "s/^final_axial_strain = .*/final_axial_strain = $strain/" "$work/base.toml"
+conceal_pressures=()
+[[ -n "$pressures" ]] && conceal_pressures=(--pressures "$pressures")
 base_modulus=$(sed -n 's/^young_modulus_MPa = //p' "$work/base.toml")
 e_bounds=$(python3 -c "e = float('$base_modulus'); print('[%r, %r]' % (0.4 * e, 4.0 * e))")
 # The catalog's names, from the executable (the one place they are declared).
@@ -65,6 +74,8 @@ mu_r_bounds=$(sed -n 's/.*bounds \([0-9.e+-]*\) to \([0-9.e+-]*\),.*/\1 \2/p' <<
 suffix=""
 [[ -n "$height" ]] && suffix="_h$height"
 [[ -n "$modulus" ]] && suffix="${suffix}_E$modulus"
+[[ -n "$pressures" ]] && suffix="${suffix}_p${pressures//,/-}"
+[[ -n "$strain" ]] && suffix="${suffix}_strain$strain"
 results="$here/results/diagnosis"
 mkdir -p "$results"
 start_all=$(date +%s.%N)
@@ -74,7 +85,8 @@ for e in "${effects[@]}"; do
   if [[ "$e" == corner_breakage ]]; then
     sed -i -e 's/^rolling_model = .*/rolling_model = "epsd2"/' -e "s/^rolling_friction = .*/rolling_friction = $mu_r_hidden/" "$work/base_$e.toml"
   fi
-  "$exe" conceal "$work/base_$e.toml" --effect "$e" --out "$work/rec_$e" --truth "$work/truth_$e.json" >/dev/null 2>&1
+  "$exe" conceal "$work/base_$e.toml" --effect "$e" --out "$work/rec_$e" --truth "$work/truth_$e.json" \
+    "${conceal_pressures[@]}" >/dev/null 2>&1
   sed -e 's/^\[\(material\|specimen\|boundary\|test\)\]/[base.\1]/' "$work/base_$e.toml" > "$work/base_part.toml"
   {
     printf '[study]\nname = "concealed-%s"\nkind = "diagnose"\nseeds = [1]\n' "$e"
