@@ -88,11 +88,7 @@ DiagnosisResult unexplained_result() {
   return r;
 }
 
-fs::path out_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("triaxcal_diagnosis_report_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  return d;
-}
+fs::path out_dir(const std::string& name) { return test_support::fresh_temp_dir("triaxcal_diagnosis_report_" + name); }
 
 }  // namespace
 

@@ -59,11 +59,7 @@ int check_report(const fs::path& dir) {
   return figures;
 }
 
-fs::path out_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("triaxcal_report_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  return d;
-}
+fs::path out_dir(const std::string& name) { return test_support::fresh_temp_dir("triaxcal_report_" + name); }
 
 }  // namespace
 
