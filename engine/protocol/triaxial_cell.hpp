@@ -59,7 +59,10 @@ class TriaxialCell {
   // it carries along its normal, and friction holds at rest whatever
   // imbalance the growth left (a box with platen friction 0.6 sat at
   // x_min = 98.6 kPa against x_max = 100 kPa for all 400 000 steps of its
-  // budget). These walls are frictionless in the first consolidation.
+  // budget; with the friction back for the second pass, a box of 1 696
+  // spheres at platen friction 0.62 sat at x_min 98.7 kPa). These walls are
+  // frictionless through both consolidation passes; their friction acts in
+  // shear (engine/protocol/triaxial_test.cpp).
   [[nodiscard]] virtual std::vector<std::size_t> friction_locking_walls() const = 0;
   // Axis of the cell in the x-y plane (centre of the cylinder or box).
   [[nodiscard]] virtual double centre_x() const = 0;

@@ -91,6 +91,7 @@ class TestRun {
   bool grown_here_ = false;               // the packing was grown (now or in the cache)
   StageTimers growth_timers_;             // stage times of the growth simulation
   int last_report_ = -1;
+  std::vector<double> wall_friction_in_shear_;  // each wall's friction as built (build())
 };
 
 void TestRun::step() {
@@ -232,6 +233,9 @@ void TestRun::shear() {
   cell_->attach_servos(sim, s3, false, 0.0);
   sim.set_local_damping(spec_.local_damping);
   sim.particle_contact().friction = spec_.material.sliding_friction;
+  // Every wall's own friction (consolidate_twice() left the locking walls
+  // without it).
+  for (std::size_t w = 0; w < sim.walls().size(); ++w) sim.walls()[w].coefficients.friction = wall_friction_in_shear_[w];
   // Asperity wear acts in shear only (build() leaves it out of the
   // preparation): a laboratory specimen's grains come to shear unworn,
   // while the DEM preparation (radius growth at the preparation friction,
@@ -329,6 +333,8 @@ void TestRun::build(Particles particles, const Packing* packing) {
   prep.friction_damage = 0.0;  // no asperity wear before shear (shear())
   sim_ = std::make_unique<Simulation>(std::move(particles), particle_pair_coefficients(prep),
                                       cell_->make_walls(spec_.material, platens, lateral), set);
+  wall_friction_in_shear_.clear();
+  for (const auto& w : sim_->walls()) wall_friction_in_shear_.push_back(w.coefficients.friction);
 }
 
 Packing TestRun::prepare() {
@@ -452,18 +458,17 @@ void TestRun::load(const Packing& start) {
 }
 
 void TestRun::consolidate_twice() {
-  // First at the preparation friction and without the wall friction that
-  // could hold a fixed wall off sigma3 (TriaxialCell::friction_locking_walls).
-  std::vector<std::pair<std::size_t, double>> wall_friction;
-  for (std::size_t w : cell_->friction_locking_walls()) {
-    double& mu = sim_->walls()[w].coefficients.friction;
-    wall_friction.emplace_back(w, mu);
-    mu = 0.0;
-  }
+  // Both passes without the wall friction that could hold a fixed wall off
+  // sigma3 (TriaxialCell::friction_locking_walls): the first at the
+  // preparation friction, the second at the particles' own friction, which
+  // the packing settles to at sigma3. Wall friction comes back at the start
+  // of shear (shear()): switched on at rest, it changes no force, so every
+  // wall starts shear balanced. Restored between the passes instead, it let
+  // a fixed box wall sit off sigma3 by whatever the rough platens carried
+  // (1.3 % at platen friction 0.62, 1 696 spheres, H/D = 1: never within the
+  // 1 % tolerance), and such runs failed for the end-restraint re-calibration.
+  for (std::size_t w : cell_->friction_locking_walls()) sim_->walls()[w].coefficients.friction = 0.0;
   consolidate("consolidation");
-  // Restore the real friction and let the packing settle at sigma3 again:
-  // switched on at rest, friction changes no force, so every wall stays balanced.
-  for (const auto& [w, mu] : wall_friction) sim_->walls()[w].coefficients.friction = mu;
   sim_->particle_contact().friction = spec_.material.sliding_friction;
   consolidate("consolidation");
 }

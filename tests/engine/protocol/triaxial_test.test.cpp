@@ -143,6 +143,41 @@ TEST_CASE("a run from a stored packing gives the fresh run's numbers exactly", "
   CHECK(cached.porosity_consolidated == fresh.porosity_consolidated);
 }
 
+TEST_CASE("wall friction acts in shear only: a box consolidates as with smooth walls", "[protocol][triaxial]") {
+  // Rough platens and walls of a box hold a fixed wall off sigma3 by what
+  // their friction carries; consolidation runs without it (both passes) and
+  // shear starts with it. From one grown packing, the rough and the smooth
+  // box come to shear in the same state bit for bit; only the shear differs.
+  TriaxialSpec smooth = small_dense_spec();
+  smooth.shape = SpecimenShape::box;
+  smooth.diameter = 0.012;
+  smooth.height = 0.012;  // H/D = 1: the platens act on the whole specimen
+  smooth.particle_count = 400;
+  smooth.final_axial_strain = 0.03;
+  smooth.output_rows = 10;
+  smooth.measurement = StrainMeasurement::global;
+  smooth.lateral_rings = 1;
+  smooth.platen_friction = 0.0;
+  TriaxialSpec rough = smooth;
+  rough.platen_friction = 0.8;
+  rough.lateral_friction = 0.3;
+  const Packing grown = prepare_packing(smooth);
+  TriaxialOptions o;
+  o.initial_packing = &grown;
+  o.from_cache = true;
+  const TriaxialResult a = run_triaxial_test(smooth, o);
+  const TriaxialResult b = run_triaxial_test(rough, o);
+  CHECK(b.porosity_consolidated == a.porosity_consolidated);
+  CHECK(b.coordination_consolidated == a.coordination_consolidated);
+  CHECK(b.preparation_steps == a.preparation_steps);
+  CHECK(b.consolidated_wall_stress == a.consolidated_wall_stress);
+  REQUIRE(a.rows.size() == b.rows.size());
+  REQUIRE(a.rows.size() > 2);
+  CHECK(b.rows[0].deviator_kPa == a.rows[0].deviator_kPa);  // the first row is the state at shear
+  // Rough platens strengthen a squat specimen (end restraint).
+  CHECK(b.rows.back().deviator_kPa > a.rows.back().deviator_kPa);
+}
+
 TEST_CASE("asperity wear acts in shear only: the state at shear is the one without wear", "[protocol][triaxial][wear]") {
   // The packing and its consolidation are the same bit for bit with wear on
   // (study/run_key.cpp shares their keys on that ground); only the shear
