@@ -112,15 +112,15 @@ run_case() {
   local label="$case${leave:+ (without $leave)}"
   local saved="$results/${case}${leave:+_without_$leave}.json"
   if [[ ! -f "$dir/out/diagnosis.json" ]]; then
-    echo "case=$label verdict=failed wall_s=$((end - start)) ($(tail -1 "$dir/err.txt"))"
+    echo "case=$label verdict=failed wall_s=$((end - start)) resumed=$resumed ($(tail -1 "$dir/err.txt"))"
     echo "failed" >>"$work/verdicts.txt"
     return
   fi
   cp "$dir/out/diagnosis.json" "$saved"
-  python3 - "$saved" "$set_dir/truth.json" "$case" "$leave" "$((end - start))" "$label" >>"$work/verdicts.txt" <<'PY'
+  python3 - "$saved" "$set_dir/truth.json" "$case" "$leave" "$((end - start))" "$label" "$resumed" >>"$work/verdicts.txt" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1])); truth = json.load(open(sys.argv[2]))["cases"][sys.argv[3]]
-leave, wall, label = sys.argv[4], sys.argv[5], sys.argv[6]
+leave, wall, label, resumed = sys.argv[4], sys.argv[5], sys.argv[6], sys.argv[7]
 got = j["missing_physics"]; effect = truth["effect"]
 equivalents = j.get("equivalent_explanations") or []
 nan = float("nan")
@@ -147,7 +147,7 @@ else:
     verdict = "other"  # unexplained where a name or none was right
 print(verdict)
 print(f"case={label} truth={effect} right={right} diagnosed={got} verdict={verdict} rmse_before={before:.4f} "
-      f"rmse_after={after:.4f} equivalent={','.join(equivalents) or '-'} runs_used={j['runs_used']} wall_s={wall}",
+      f"rmse_after={after:.4f} equivalent={','.join(equivalents) or '-'} runs_used={j['runs_used']} wall_s={wall} resumed={resumed}",
       file=sys.stderr)
 PY
 }
@@ -155,6 +155,12 @@ PY
 start_all=$(date +%s)
 : >"$work/verdicts.txt"
 for case in $cases; do
+  # A case whose database is there already (FOREIGN_WORK, a part run
+  # again) replays its own stored runs (docs/calibration.md, The loop): the
+  # same answer and runs_used as on an empty database, wall_s only this
+  # attempt's. Its lines say resumed=yes.
+  resumed=no
+  [[ -f "$work/$case.db" ]] && resumed=yes
   run_case "$case" "" 2>&1
   in_catalog=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['cases'][sys.argv[2]].get('in_catalog') or '')" "$set_dir/truth.json" "$case")
   effect=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['cases'][sys.argv[2]]['effect'])" "$set_dir/truth.json" "$case")

@@ -12,8 +12,9 @@
 namespace triaxcal::study::calibration {
 
 DbEvaluator::DbEvaluator(const Design& design, const CalibrationSpec& spec, results_db::ResultsDb& db,
-                         Executor& executor, RunnerOptions options, std::string study)
-    : design_(design), spec_(spec), db_(db), executor_(executor), options_(std::move(options)), study_(std::move(study)) {}
+                         Executor& executor, RunnerOptions options, std::string study, ResumedRuns* resumed)
+    : design_(design), spec_(spec), db_(db), executor_(executor), options_(std::move(options)), study_(std::move(study)),
+      resumed_(resumed) {}
 
 TestRun DbEvaluator::load(int target, std::uint64_t seed, const std::string& key) const {
   TestRun r;
@@ -65,10 +66,17 @@ std::vector<Evaluation> DbEvaluator::evaluate(const std::vector<std::vector<doub
         for (std::size_t i = 0; i < spec_.free.size(); ++i) r.values[spec_.free[i].key] = points[p][i];
         r.seed = seed;
         r.confining_pressure_kPa = spec_.targets[static_cast<std::size_t>(t)].confining_pressure_kPa;
-        if (const auto s = db_.find_run(r.key); s && s->status == results_db::RunStatus::done) done_before.insert(r.key);
+        // A run stored since this study began (an earlier attempt's), asked
+        // for the first time in this attempt, costs what it cost then
+        // (ResumedRuns).
+        if (const auto s = db_.find_run(r.key);
+            s && s->status == results_db::RunStatus::done && counts_as_stored(r.key))
+          done_before.insert(r.key);
         runs.push_back(std::move(r));
       }
   }
+  if (resumed_)
+    for (const auto& r : runs) resumed_->asked(r.key);
   run_runs({study_, to_string(design_.kind), design_.text, design_.path}, runs, db_, options_, executor_);
   std::set<std::string> counted;
   std::size_t i = 0;
@@ -91,6 +99,7 @@ std::vector<Evaluation> DbEvaluator::stored(const std::vector<int>& targets, con
   std::set<std::vector<double>> candidates;
   for (const auto& row : rows.rows) {
     if (!row[0] || !row[1]) continue;
+    if (!counts_as_stored(*row[0])) continue;  // stored since this study began, not asked for yet
     done.insert(*row[0]);
     try {
       const auto spec = spec_from_toml(parse_toml_text(*row[1], "stored run " + *row[0]), "stored run " + *row[0]);

@@ -73,7 +73,7 @@ class Driver {
  public:
   Driver(const Design& d, const CalibrationSpec& base, const DiagnosisSpec& spec, results_db::ResultsDb& db,
          Executor& ex, const DiagnoseOptions& o)
-      : d_(d), base_(base), spec_(spec), db_(db), ex_(ex), o_(o) {
+      : d_(d), base_(base), spec_(spec), db_(db), ex_(ex), o_(o), resumed_(db, d.name) {
     // The replicate packings are the yardstick (the packing quantile) and
     // the unbiased judges of every model (diagnose.hpp, step 3).
     base_.replicate_seeds = std::max(base_.replicate_seeds, spec_.replicate_seeds);
@@ -100,9 +100,13 @@ class Driver {
   }
 
   DiagnosisResult run() {
+    if (resumed_.earlier_runs() > 0)
+      log(fmt::format("{} run(s) stored since this study began (an earlier attempt): each counts once asked for "
+                      "again, so this attempt takes the first one's path",
+                      resumed_.earlier_runs()));
     log("== base calibration");
     {
-      calibration::DbEvaluator ev(d_, base_, db_, ex_, o_.runner, d_.name);
+      calibration::DbEvaluator ev(d_, base_, db_, ex_, o_.runner, d_.name, &resumed_);
       r_.base = calibration::calibrate(base_, d_.seeds, ev, calibrate_options(base_));
     }
     r_.runs_used += r_.base.runs_used;
@@ -137,7 +141,7 @@ class Driver {
       return finish(in);
     }
     {
-      calibration::DbEvaluator ev(d_, base_, db_, ex_, o_.runner, d_.name);
+      calibration::DbEvaluator ev(d_, base_, db_, ex_, o_.runner, d_.name, &resumed_);
       signatures(ev);
     }
     model(in);
@@ -229,7 +233,7 @@ class Driver {
     widened.budget_runs = std::max(least, spare / (spec_.leading + 1));
     widened.budget_particle_steps.reset();  // the diagnosis budget is in runs
     log(fmt::format("== base re-calibration with {} widened ({} runs at most)", keys, widened.budget_runs));
-    calibration::DbEvaluator ev(d_, widened, db_, ex_, o_.runner, d_.name);
+    calibration::DbEvaluator ev(d_, widened, db_, ex_, o_.runner, d_.name, &resumed_);
     auto copts = calibrate_options(widened);
     copts.start = r_.base.best;
     copts.initial_points = {r_.base.best};
@@ -443,7 +447,7 @@ class Driver {
         continue;
       }
       const CalibrationSpec sc = with_candidate(base_, c);
-      calibration::DbEvaluator ev(d_, sc, db_, ex_, o_.runner, d_.name);
+      calibration::DbEvaluator ev(d_, sc, db_, ex_, o_.runner, d_.name, &resumed_);
       std::vector<double> x = r_.base.best;
       for (const auto& p : c.parameters) x.push_back(p.probe_value);
       const auto e = ev.evaluate({x}, fitted_, seed, "probe " + name, calibration::Fidelity::high).front();
@@ -572,7 +576,7 @@ class Driver {
     t.source = "plausibility";
     t.held_out = false;
     low.targets = {t};
-    calibration::DbEvaluator ev(d_, low, db_, ex_, o_.runner, d_.name);
+    calibration::DbEvaluator ev(d_, low, db_, ex_, o_.runner, d_.name, &resumed_);
     const auto e = ev.evaluate({fitted}, {0}, seeds, "plausibility", calibration::Fidelity::high).front();
     r_.runs_used += e.new_runs;
     std::vector<double> q;
@@ -627,7 +631,7 @@ class Driver {
       // budget of [calibration] bounds the base calibration alone.
       sc.budget_particle_steps.reset();
       log(fmt::format("== re-calibrating with {} ({} runs at most)", rc.name, share));
-      calibration::DbEvaluator ev(d_, sc, db_, ex_, o_.runner, d_.name);
+      calibration::DbEvaluator ev(d_, sc, db_, ex_, o_.runner, d_.name, &resumed_);
       // A line through the base answer along each of the candidate's
       // parameters (coded -0.5, 0, +0.5, the others at the base answer):
       // the surrogate then knows how the fit responds to the candidate
@@ -803,6 +807,9 @@ class Driver {
   results_db::ResultsDb& db_;
   Executor& ex_;
   const DiagnoseOptions& o_;
+  // The runs stored since this study began (an earlier attempt), replayed
+  // as they are asked for again, so a diagnosis run again gives its answer.
+  calibration::ResumedRuns resumed_;
   std::vector<int> fitted_;
   std::vector<std::vector<double>> grids_;
   std::vector<std::uint64_t> replicate_seeds_;

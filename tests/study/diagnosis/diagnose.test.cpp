@@ -235,3 +235,27 @@ TEST_CASE("leave-one-out: the hidden effect taken out of the catalog is unexplai
   }
   fs::remove_all(root);
 }
+
+TEST_CASE("a diagnosis run again on its own database replays the first attempt: same answer, no new run",
+          "[diagnosis][dem][resume]") {
+  // The first attempt leaves its runs (and the truth point the helper
+  // evaluates afterwards) in the database. Taken as stored points from the
+  // start, they would send the second attempt's calibrations elsewhere;
+  // counted only as the second attempt asks for them again, they replay
+  // the first attempt, runs_used included (study/calibration/resumed_runs.hpp).
+  const fs::path root = fs::temp_directory_path() / fmt::format("triaxcal-diagnose-again-{}", ::getpid());
+  fs::remove_all(root);
+  const auto first = diagnose_concealed("none", root);
+  const auto runs_in_db = [&] {
+    auto db = results_db::ResultsDb::open((root / "runs.db").string());
+    return db.query("SELECT key FROM runs").rows.size();
+  };
+  const std::size_t runs_after_first = runs_in_db();
+  const auto again = diagnose_concealed("none", root);
+  CHECK(runs_in_db() == runs_after_first);
+  CHECK(again.result.missing_physics == first.result.missing_physics);
+  CHECK(again.result.rmse_before == first.result.rmse_before);
+  CHECK(again.result.runs_used == first.result.runs_used);
+  CHECK(diagnosis::diagnosis_json(again.result) == diagnosis::diagnosis_json(first.result));
+  fs::remove_all(root);
+}
