@@ -100,6 +100,23 @@ run_case() {
     printf 'objective = "curves"\nbudget_runs = 33\n\n[diagnosis]\nbudget_runs = 160\nleading = 2\n'
     [[ -n "$candidates" ]] && printf 'candidates = [%s]\n' "$candidates"
   } > "$dir/design.toml"
+  # A diagnosis begun before in this database (FOREIGN_WORK, a part run
+  # again: its study holds the first attempt's start) replays its first
+  # attempt (docs/calibration.md, The loop): the same answer and runs_used,
+  # wall_s only this attempt's. Its line says resumed=yes.
+  local resumed
+  resumed=$(python3 - "$work/$case.db" "foreign-$tag" <<'PY'
+import os, sqlite3, sys
+if not os.path.exists(sys.argv[1]):
+    print("no"); sys.exit()
+db = sqlite3.connect(f"file:{sys.argv[1]}?mode=ro", uri=True)
+try:
+    hit = db.execute("SELECT 1 FROM artifacts WHERE study = ? AND kind = 'resume'", (sys.argv[2],)).fetchone()
+except sqlite3.Error:
+    hit = None
+print("yes" if hit else "no")
+PY
+)
   local start end
   start=$(date +%s)
   # One database per case: its leave-one-out run finds the runs the full
@@ -155,12 +172,6 @@ PY
 start_all=$(date +%s)
 : >"$work/verdicts.txt"
 for case in $cases; do
-  # A case whose database is there already (FOREIGN_WORK, a part run
-  # again) replays its own stored runs (docs/calibration.md, The loop): the
-  # same answer and runs_used as on an empty database, wall_s only this
-  # attempt's. Its lines say resumed=yes.
-  resumed=no
-  [[ -f "$work/$case.db" ]] && resumed=yes
   run_case "$case" "" 2>&1
   in_catalog=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['cases'][sys.argv[2]].get('in_catalog') or '')" "$set_dir/truth.json" "$case")
   effect=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['cases'][sys.argv[2]]['effect'])" "$set_dir/truth.json" "$case")

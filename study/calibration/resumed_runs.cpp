@@ -1,5 +1,7 @@
 #include "study/calibration/resumed_runs.hpp"
 
+#include <nlohmann/json.hpp>
+
 namespace triaxcal::study::calibration {
 namespace {
 
@@ -12,19 +14,28 @@ std::string sql_literal(const std::string& text) {
 
 }  // namespace
 
-ResumedRuns::ResumedRuns(const results_db::ResultsDb& db, const std::string& study) {
-  // Every run stored since the study was first stored (its first attempt
-  // began): its own work, and that of any study run after it in the
-  // meantime (a benchmark's leave-one-out diagnosis that ran on the same
-  // database after this one was cut off), none of which the first attempt
-  // found at its start. created_at has whole seconds: a run stored in the
-  // second the study was counts as later, the safe side, since a study
-  // stores itself just before its first runs. Studies that run at the same
-  // time on one database are not replayed exactly.
-  const auto rows = db.query("SELECT key FROM runs WHERE created_at >= (SELECT created_at FROM studies WHERE name = " +
-                             sql_literal(study) + ")");
+ResumedRuns::ResumedRuns(results_db::ResultsDb& db, const std::string& study) {
+  // The first attempt's start is a marker of its own, not the study's
+  // creation: a study of the same name may be older (`triaxcal calibrate`
+  // of the same design before its diagnosis), and its runs were there when
+  // the diagnosis began.
+  if (const auto marker = db.find_artifact(study, kResumeArtifactKind, kFirstAttemptStarted)) {
+    started_ = nlohmann::json::parse(*marker).at("utc").get<std::string>();
+  } else {
+    started_ = results_db::utc_now();
+    db.store_artifact(study, kResumeArtifactKind, kFirstAttemptStarted, nlohmann::json{{"utc", started_}}.dump());
+  }
+  // A run counts as stored since then when it was attached since, or done
+  // since (a run attached earlier, left pending or interrupted, and
+  // finished later: the first attempt paid for it). The timestamps have
+  // whole seconds: a run stored in the second the first attempt began is
+  // taken as later, by the first attempt as by every replay, so the rule
+  // is the same for all of them and the replay stays exact; such a run is
+  // only not reused as a stored point.
+  const std::string t = sql_literal(started_);
+  const auto rows = db.query("SELECT key FROM runs WHERE created_at >= " + t + " OR finished_at >= " + t);
   for (const auto& row : rows.rows)
-    if (row[0]) earlier_.insert(*row[0]);
+    if (row[0]) later_.insert(*row[0]);
 }
 
 }  // namespace triaxcal::study::calibration

@@ -1,19 +1,19 @@
 #pragma once
-// Which stored runs a study run again on its own database may start from,
-// so that a diagnosis cut off and run again takes the first attempt's path
+// Which stored runs a diagnosis run again on its own database may start
+// from, so that one cut off and run again takes the first attempt's path
 // and gives its answer.
 //
 // A calibration reuses every stored run of its inputs free, and begins
-// with the stored points (docs/calibration.md, The loop). The runs a study
-// made itself on an earlier attempt were not there when that attempt
-// began: taken as stored points from the start, they send the search
-// elsewhere (the LIGGGHTS smoke control, diagnosed twice on one database:
-// rmse_before 0.0959, then 0.1346). So a run stored since the study was
-// first stored (its own earlier work, or another study's since) counts as
-// stored only once this attempt asks for it again, and then costs what it
-// cost the first time: replayed, the attempt sees what the first saw,
-// makes its decisions and reports its runs_used. Runs stored before the
-// study was count from the start, as they did then.
+// with the stored points (docs/calibration.md, The loop). Runs stored after
+// the first attempt began (its own, or those of a study run on the same
+// database in the meantime) were not there at its start: taken as stored
+// points from the start, they send the search elsewhere (the LIGGGHTS smoke
+// control, diagnosed twice on one database: rmse_before 0.0959, then
+// 0.1346). So a run stored since the first attempt began counts as stored
+// only once this attempt asks for it again, and then costs what it cost the
+// first time: replayed, the attempt sees what the first saw, makes its
+// decisions and reports its runs_used. Runs stored before it began count
+// from the start, as they did then.
 #include <set>
 #include <string>
 
@@ -23,23 +23,31 @@ namespace triaxcal::study::calibration {
 
 class ResumedRuns {
  public:
-  // The runs `db` stored since `study` was first stored, read now (before
-  // the attempt runs anything); none for a study the database does not hold.
-  ResumedRuns(const results_db::ResultsDb& db, const std::string& study);
+  // Reads, before the attempt runs anything, when the study's first
+  // attempt began (recorded in `db` as the artifact kResumeArtifactKind /
+  // kFirstAttemptStarted of `study` by the first attempt, which is this one
+  // when there is none) and the runs stored since.
+  ResumedRuns(results_db::ResultsDb& db, const std::string& study);
 
   // Whether a stored run may count as stored (be a stored point, cost
   // nothing) at this moment of the attempt.
   [[nodiscard]] bool counts_as_stored(const std::string& key) const {
-    return !earlier_.contains(key) || asked_.contains(key);
+    return !later_.contains(key) || asked_.contains(key);
   }
   // The attempt asks for the run (a point it evaluates): from now on it
   // counts as stored.
   void asked(const std::string& key) { asked_.insert(key); }
-  // How many runs were stored since the study began (for the log).
-  [[nodiscard]] std::size_t earlier_runs() const { return earlier_.size(); }
+  // How many runs were stored since the first attempt began (for the log).
+  [[nodiscard]] std::size_t later_runs() const { return later_.size(); }
+  // When the first attempt began (UTC, ISO 8601, whole seconds).
+  [[nodiscard]] const std::string& first_attempt_started() const { return started_; }
+
+  static constexpr const char* kResumeArtifactKind = "resume";
+  static constexpr const char* kFirstAttemptStarted = "first_attempt_started";
 
  private:
-  std::set<std::string> earlier_;
+  std::string started_;
+  std::set<std::string> later_;
   std::set<std::string> asked_;
 };
 

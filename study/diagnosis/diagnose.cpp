@@ -100,10 +100,10 @@ class Driver {
   }
 
   DiagnosisResult run() {
-    if (resumed_.earlier_runs() > 0)
-      log(fmt::format("{} run(s) stored since this study began (an earlier attempt): each counts once asked for "
-                      "again, so this attempt takes the first one's path",
-                      resumed_.earlier_runs()));
+    if (resumed_.later_runs() > 0)
+      log(fmt::format("{} run(s) stored since this diagnosis first began ({}): each counts once asked for again, so "
+                      "this attempt takes the first one's path",
+                      resumed_.later_runs(), resumed_.first_attempt_started()));
     log("== base calibration");
     {
       calibration::DbEvaluator ev(d_, base_, db_, ex_, o_.runner, d_.name, &resumed_);
@@ -807,8 +807,8 @@ class Driver {
   results_db::ResultsDb& db_;
   Executor& ex_;
   const DiagnoseOptions& o_;
-  // The runs stored since this study began (an earlier attempt), replayed
-  // as they are asked for again, so a diagnosis run again gives its answer.
+  // The runs stored since this diagnosis first began (an earlier attempt),
+  // replayed as they are asked for again, so one run again gives its answer.
   calibration::ResumedRuns resumed_;
   std::vector<int> fitted_;
   std::vector<std::vector<double>> grids_;

@@ -1,4 +1,4 @@
-// ResumedRuns: which stored runs a study run again may start from.
+// ResumedRuns: which stored runs a diagnosis run again may start from.
 #include "study/calibration/resumed_runs.hpp"
 
 #include <catch2/catch.hpp>
@@ -13,7 +13,7 @@ using study::calibration::ResumedRuns;
 
 namespace {
 
-void store(results_db::ResultsDb& db, const std::string& study, const std::string& key) {
+void attach(results_db::ResultsDb& db, const std::string& study, const std::string& key) {
   results_db::RunRecord r;
   r.key = key;
   r.seed = 1;
@@ -21,34 +21,47 @@ void store(results_db::ResultsDb& db, const std::string& study, const std::strin
   db.attach_run(study, 0, r);
 }
 
+// Timestamps have whole seconds: what follows happens in a later one.
+void next_second() { std::this_thread::sleep_for(std::chrono::milliseconds(1100)); }
+
 }  // namespace
 
-TEST_CASE("runs stored before a study began count at once and runs stored since only once asked for", "[calibration][resume]") {
+TEST_CASE("runs stored before a diagnosis first began count at once and runs stored since only once asked for",
+          "[calibration][resume]") {
   test::TempFolder dir;
   auto db = results_db::ResultsDb::open(dir.file("runs.db"));
-  db.upsert_study({"before", "calibrate", "design", "before.toml"});
-  store(db, "before", "old");
-  // created_at has whole seconds: the study must begin in a later one.
-  std::this_thread::sleep_for(std::chrono::milliseconds(1100));
-  db.upsert_study({"diagnosis", "diagnose", "design", "d.toml"});
-  store(db, "diagnosis", "own");
-  db.upsert_study({"after", "diagnose", "design", "after.toml"});
-  store(db, "after", "since");  // another study's, stored after this one began
-  store(db, "diagnosis", "old");  // found stored by this study on its first attempt
+  // A calibration of the same study name before the diagnosis: its runs
+  // were there when the diagnosis began.
+  db.upsert_study({"d", "calibrate", "design", "d.toml"});
+  attach(db, "d", "calibration");
+  attach(db, "d", "left pending");  // attached, not run yet
+  next_second();
 
-  ResumedRuns resumed(db, "diagnosis");
-  CHECK(resumed.earlier_runs() == 2);
-  CHECK(resumed.counts_as_stored("old"));
-  CHECK_FALSE(resumed.counts_as_stored("own"));
-  CHECK_FALSE(resumed.counts_as_stored("since"));
-  CHECK(resumed.counts_as_stored("never stored"));
-  resumed.asked("own");
-  CHECK(resumed.counts_as_stored("own"));
-  CHECK_FALSE(resumed.counts_as_stored("since"));
+  ResumedRuns first(db, "d");  // the first attempt: it records when it began
+  CHECK(first.later_runs() == 0);
+  CHECK(first.counts_as_stored("calibration"));
+  next_second();
+  attach(db, "d", "own");
+  db.store_failure("left pending", results_db::RunStatus::interrupted, "cut off", 1.0);  // finished since
+  db.upsert_study({"other", "diagnose", "design", "other.toml"});
+  attach(db, "other", "another study's");  // stored since, by a study run in between
 
-  // A study the database does not hold yet (a first attempt): every run counts.
-  ResumedRuns fresh(db, "new study");
-  CHECK(fresh.earlier_runs() == 0);
-  CHECK(fresh.counts_as_stored("own"));
-  CHECK(fresh.counts_as_stored("since"));
+  ResumedRuns again(db, "d");  // run again: the first attempt's start holds
+  CHECK(again.first_attempt_started() == first.first_attempt_started());
+  CHECK(again.later_runs() == 3);
+  CHECK(again.counts_as_stored("calibration"));
+  CHECK_FALSE(again.counts_as_stored("own"));
+  CHECK_FALSE(again.counts_as_stored("left pending"));
+  CHECK_FALSE(again.counts_as_stored("another study's"));
+  CHECK(again.counts_as_stored("never stored"));
+  again.asked("own");
+  CHECK(again.counts_as_stored("own"));
+  CHECK_FALSE(again.counts_as_stored("another study's"));
+
+  // Another study's first attempt, in a later second: everything stored
+  // before it counts.
+  next_second();
+  ResumedRuns other(db, "other");
+  CHECK(other.later_runs() == 0);
+  CHECK(other.counts_as_stored("own"));
 }
