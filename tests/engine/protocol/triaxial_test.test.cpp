@@ -36,6 +36,18 @@ TriaxialSpec small_dense_spec() {
   return s;
 }
 
+// Two runs that come to shear in the same state, bit for bit, and are
+// sheared for a few rows.
+void check_same_state_at_shear(const TriaxialResult& a, const TriaxialResult& b) {
+  CHECK(b.porosity_consolidated == a.porosity_consolidated);
+  CHECK(b.coordination_consolidated == a.coordination_consolidated);
+  CHECK(b.preparation_steps == a.preparation_steps);
+  CHECK(b.consolidated_wall_stress == a.consolidated_wall_stress);
+  REQUIRE(a.rows.size() == b.rows.size());
+  REQUIRE(a.rows.size() > 2);
+  CHECK(b.rows[0].deviator_kPa == a.rows[0].deviator_kPa);  // the first row is the state at shear
+}
+
 const TriaxialResult& dense_rough_result() {
   static const TriaxialResult r = run_triaxial_test(small_dense_spec());
   return r;
@@ -167,13 +179,7 @@ TEST_CASE("wall friction acts in shear only: a box consolidates as with smooth w
   o.from_cache = true;
   const TriaxialResult a = run_triaxial_test(smooth, o);
   const TriaxialResult b = run_triaxial_test(rough, o);
-  CHECK(b.porosity_consolidated == a.porosity_consolidated);
-  CHECK(b.coordination_consolidated == a.coordination_consolidated);
-  CHECK(b.preparation_steps == a.preparation_steps);
-  CHECK(b.consolidated_wall_stress == a.consolidated_wall_stress);
-  REQUIRE(a.rows.size() == b.rows.size());
-  REQUIRE(a.rows.size() > 2);
-  CHECK(b.rows[0].deviator_kPa == a.rows[0].deviator_kPa);  // the first row is the state at shear
+  check_same_state_at_shear(a, b);
   // Rough platens strengthen a squat specimen (end restraint).
   CHECK(b.rows.back().deviator_kPa > a.rows.back().deviator_kPa);
 }
@@ -194,12 +200,7 @@ TEST_CASE("asperity wear acts in shear only: the state at shear is the one witho
   const TriaxialResult a = run_triaxial_test(plain);
   const TriaxialResult b = run_triaxial_test(worn);
   CHECK(b.porosity_prepared == a.porosity_prepared);
-  CHECK(b.porosity_consolidated == a.porosity_consolidated);
-  CHECK(b.coordination_consolidated == a.coordination_consolidated);
-  CHECK(b.preparation_steps == a.preparation_steps);
-  REQUIRE(a.rows.size() == b.rows.size());
-  REQUIRE(a.rows.size() > 2);
-  CHECK(b.rows[0].deviator_kPa == a.rows[0].deviator_kPa);  // the first row is the state at shear
+  check_same_state_at_shear(a, b);
   double peak_plain = 0.0, peak_worn = 0.0;
   for (std::size_t k = 0; k < a.rows.size(); ++k) {
     peak_plain = std::max(peak_plain, a.rows[k].deviator_kPa);
