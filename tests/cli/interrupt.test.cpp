@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "results_db/results_db.hpp"
+#include "study/calibration/resumed_runs.hpp"
 
 using namespace triaxcal;
 namespace fs = std::filesystem;
@@ -127,8 +128,16 @@ TEST_CASE("calibrate and diagnose, interrupted, keep their runs and write no con
         CHECK_FALSE(fs::exists(out / "diagnosis.json"));
         CHECK_FALSE(fs::exists(out / "index.md"));
         const auto stored = results_db::ResultsDb::open(db.string(), true);
-        const auto artifacts = stored.query(std::string("SELECT COUNT(*) FROM artifacts WHERE study = '") + kStudy + "'");
-        CHECK(artifacts.rows.at(0).at(0).value_or("") == "0");
+        // No artifact that reads as an answer; a diagnosis keeps only the
+        // note of when its first attempt began, which the next start replays
+        // from (study/calibration/resumed_runs.hpp).
+        const std::string marker = std::string(study::calibration::ResumedRuns::kResumeArtifactKind);
+        const auto answers = stored.query(std::string("SELECT COUNT(*) FROM artifacts WHERE study = '") + kStudy +
+                                          "' AND kind != '" + marker + "'");
+        CHECK(answers.rows.at(0).at(0).value_or("") == "0");
+        const auto markers = stored.query(std::string("SELECT COUNT(*) FROM artifacts WHERE study = '") + kStudy +
+                                          "' AND kind = '" + marker + "'");
+        CHECK(markers.rows.at(0).at(0).value_or("") == (verb == "diagnose" ? "1" : "0"));
         // The runs finished before the signal are kept for the next start.
         int done = 0;
         for (const auto& r : stored.study_runs(kStudy)) {
