@@ -2,6 +2,7 @@
 // what the decision needs and hands it to decision_rules.hpp (diagnose.hpp
 // has the method).
 #include "study/diagnosis/diagnose.hpp"
+#include "study/diagnosis/failed_runs_summary.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -649,6 +650,7 @@ class Driver {
       r_.runs_used += res.runs_used;
       rc.recalibrated = true;
       rc.stop_reason = res.stop_reason;
+      if (const std::string lost = failed_runs_summary(res); !lost.empty()) rc.evidence += "; re-calibration: " + lost;
       if (res.best.empty()) {
         mark_untested(rc, "its re-calibration found no successful run", in);
         continue;

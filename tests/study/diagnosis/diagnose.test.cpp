@@ -229,6 +229,9 @@ TEST_CASE("leave-one-out: the hidden effect taken out of the catalog is unexplai
   if (r.best_partial_calibration) {
     const auto& ranked = *std::find_if(r.ranking.begin(), r.ranking.end(),
                                        [&](const auto& c) { return c.name == r.best_partial; });
+    // Its evidence says what its search lost to failed runs, and only then.
+    CHECK((ranked.evidence.find("of its runs failed") != std::string::npos) ==
+          (r.best_partial_calibration->failed_runs > 0));
     REQUIRE(ranked.parameters.size() == r.best_partial_calibration->best.size());
     for (std::size_t i = 0; i < ranked.parameters.size(); ++i)
       CHECK(ranked.parameters[i].second == r.best_partial_calibration->best[i]);
