@@ -11,7 +11,7 @@
 # resistance on (epsd2, mu_r 0.3, the rolling_resistance entry's hidden value),
 # with mu_r free in its base calibration as in a real one.
 # Usage: bench/diagnosis_confusion.sh [--jobs N] [--particles N] [--height MM] [--young-modulus MPA]
-#          [--pressures P1,P2,..] [--strain EPS] [--effects E1,E2,...]
+#          [--pressures P1,P2,..] [--strain EPS] [--effects E1,E2,...] [--work DIR]
 #   --height: specimen height (default the base's 80 mm; 40 mm makes H/D = 1,
 #   the short specimen in which end restraint matters); --young-modulus: the
 #   base's E (default 100 MPa), its calibration bounds 0.4 to 4 times it
@@ -19,7 +19,11 @@
 #   at every pressure); --pressures: the concealed tests' confining
 #   pressures in kPa (default conceal's 50,200,400); --strain: the final
 #   axial strain of every test (default the base's 0.08); --effects: a subset
-#   of none and the catalog's names (`triaxcal diagnose --list`).
+#   of none and the catalog's names (`triaxcal diagnose --list`); --work: a
+#   folder kept after the run (default a temporary one, removed), so that an
+#   interrupted benchmark started again with the same options and folder
+#   resumes: conceal makes the same recordings and diagnose replays its
+#   database.
 # Environment: TRIAXCAL_EXE (bench/triaxcal_exe.sh).
 # Last line: correct=K/N control_flagged=yes|no min_rmse_reduction_percent=R runs_total=N wall_s=S
 set -euo pipefail
@@ -31,6 +35,7 @@ modulus=""
 effects_arg=""
 pressures=""
 strain=""
+work=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --jobs) jobs="$2"; shift 2 ;;
@@ -40,11 +45,16 @@ while [[ $# -gt 0 ]]; do
     --effects) effects_arg="$2"; shift 2 ;;
     --pressures) pressures="$2"; shift 2 ;;
     --strain) strain="$2"; shift 2 ;;
+    --work) work="$2"; shift 2 ;;
     *) echo "unknown option $1" >&2; exit 2 ;;
   esac
 done
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
+if [[ -n "$work" ]]; then
+  mkdir -p "$work"
+else
+  work="$(mktemp -d)"
+  trap 'rm -rf "$work"' EXIT
+fi
 # A copy of the executable (TRIAXCAL_EXE, else a fresh build), so a rebuild
 # during the benchmark does not change it.
 source "$here/triaxcal_exe.sh"
