@@ -91,9 +91,13 @@ class Loop {
     per_point_ = static_cast<int>(fitted_.size() * seeds_.size());
     replicate_cost_ = spec.replicate_seeds * static_cast<int>(fitted_.size());
     holdout_cost_ = static_cast<int>(holdout_.size() * seeds_.size());
-    // The answer's replicates and held-out tests are paid for first; the
-    // search gets what is left (at least one point).
-    search_budget_ = std::max(per_point_, spec.budget_runs - replicate_cost_ - holdout_cost_);
+    // The choice among finalists: the search's best and each finalist once
+    // at the selection seed (CalibrateOptions::finalists).
+    selection_cost_ = o.finalists.empty() ? 0 : static_cast<int>((1 + o.finalists.size()) * fitted_.size());
+    // The answer's replicates and held-out tests, and the choice among
+    // finalists, are paid for first; the search gets what is left (at least
+    // one point).
+    search_budget_ = std::max(per_point_, spec.budget_runs - replicate_cost_ - holdout_cost_ - selection_cost_);
   }
 
   CalibrationResult run() {
@@ -464,6 +468,82 @@ class Loop {
     return widened;
   }
 
+  // CalibrateOptions::finalists: the answer among the search's best and
+  // the finalists that were evaluated, chosen at the selection seed.
+  void choose_among_finalists() {
+    if (o_.finalists.empty() || cancelled()) return;
+    const auto same = [&](const std::vector<double>& a, const std::vector<double>& b) {
+      if (a.size() != b.size()) return false;
+      const auto ca = to_coded(spec_.free, a), cb = to_coded(spec_.free, b);
+      for (std::size_t i = 0; i < ca.size(); ++i)
+        if (std::abs(ca[i] - cb[i]) > 1e-9) return false;
+      return true;
+    };
+    std::vector<Evaluation> contenders;  // copies: the history grows below
+    const auto add_contender = [&](const std::vector<double>& v) {
+      for (const auto& c : contenders)
+        if (same(c.values, v)) return;
+      for (const auto& e : r_.history)
+        if (e.fidelity == Fidelity::high && std::isfinite(e.misfit) && e.origin != "replicate" && same(e.values, v)) {
+          contenders.push_back(e);
+          return;
+        }
+    };
+    add_contender(r_.best);
+    for (const auto& f : o_.finalists) add_contender(f);
+    if (contenders.size() < 2) return;
+    std::vector<std::vector<double>> points;
+    double steps = 0.0;
+    for (const auto& c : contenders) {
+      points.push_back(c.values);
+      steps += steps_at(c.values, fitted_, 1);
+    }
+    const int cost = static_cast<int>(points.size() * fitted_.size());
+    if (r_.runs_used + cost + replicate_cost_ > spec_.budget_runs ||
+        r_.particle_steps_used + steps > spec_.budget_particle_steps.value_or(std::numeric_limits<double>::infinity())) {
+      const std::string note =
+          fmt::format("no budget left to choose among the search's best and {} finalist(s): the search's best is the answer",
+                      points.size() - 1);
+      r_.notes.push_back(note);
+      log(note);
+      return;
+    }
+    const std::uint64_t selection_seed = seeds_.back() + 2000;
+    auto evs = ev_.evaluate(points, fitted_, {selection_seed}, "selection", Fidelity::high);
+    std::size_t winner = 0;
+    double winner_misfit = kNaN;
+    bool failed = evs.size() != contenders.size();  // a failed run judges nothing: the search's best is kept
+    const double n = static_cast<double>(seeds_.size());
+    std::string scores;
+    for (std::size_t i = 0; i < evs.size() && i < contenders.size(); ++i) {
+      pay(evs[i]);
+      const double at_selection = misfit_over(evs[i], fitted_);
+      const double mean = (n * contenders[i].misfit + at_selection) / (n + 1.0);
+      scores += fmt::format("{}{:.4f}", i ? ", " : "", mean);
+      if (!std::isfinite(mean)) failed = true;
+      if (std::isfinite(mean) && (!std::isfinite(winner_misfit) || mean < winner_misfit)) {
+        winner = i;
+        winner_misfit = mean;
+      }
+      evs[i].misfit = kNaN;  // another packing's: never a search point's
+      r_.history.push_back(std::move(evs[i]));
+    }
+    const std::string note = fmt::format(
+        "the answer chosen among the search's best and {} finalist(s) at the selection seed {}: mean misfits {} (the "
+        "search's best first); {}",
+        contenders.size() - 1, selection_seed, scores,
+        failed ? std::string("a run failed, the search's best kept")
+        : winner == 0 ? std::string("the search's best kept")
+                      : fmt::format("finalist {} chosen", winner));
+    if (failed) winner = 0;
+    r_.notes.push_back(note);
+    log(note);
+    if (winner == 0 || !std::isfinite(winner_misfit)) return;
+    r_.best = contenders[winner].values;
+    r_.best_misfit = contenders[winner].misfit;
+    r_.best_runs = contenders[winner].runs;
+  }
+
   void finish() {
     if (r_.best.empty()) {
       const auto small = std::count_if(r_.history.begin(), r_.history.end(), [](const Evaluation& e) {
@@ -476,6 +556,7 @@ class Loop {
       if (r_.stop_reason.empty()) r_.stop_reason = "no successful run";
       return;
     }
+    choose_among_finalists();
     // Replicate scatter at the answer: the same parameters with other seeds,
     // compared with the answer's own runs as if they were the recordings.
     const double budget_steps = spec_.budget_particle_steps.value_or(std::numeric_limits<double>::infinity());
@@ -676,7 +757,7 @@ class Loop {
   const CalibrateOptions& o_;
   int k_;
   std::vector<int> fitted_, holdout_;
-  int per_point_ = 1, replicate_cost_ = 0, holdout_cost_ = 0, search_budget_ = 0;
+  int per_point_ = 1, replicate_cost_ = 0, holdout_cost_ = 0, selection_cost_ = 0, search_budget_ = 0;
   RunParticleSteps cost_;
   int searches_ = 0;  // searches begun: the first, then one after each widening
   CalibrationResult r_;

@@ -365,6 +365,16 @@ struct CalibrateOptions {
   // surrogate mode (a diagnosis puts a line through the base answer along
   // a candidate's parameter here); they count against the budget.
   std::vector<std::vector<double>> initial_points;
+  // Points (key units) found by another route that compete with the
+  // search's best for the answer (a diagnosis passes a candidate's
+  // linearised joint fits). The search's best at the design's seeds is the
+  // luckiest of its evaluations, and a point as good in the mean loses to
+  // that luck; so when any of them was evaluated, each and the best are run
+  // once more at the selection seed (the design's last seed + 2000, a
+  // packing none was searched on and the replicate packings are not), and
+  // the lowest misfit over both is the answer. The replicate packings then
+  // judge that answer alone.
+  std::vector<std::vector<double>> finalists;
   // The runs' final axial strain (the base spec's): the surrogate's strain
   // grids end at the smaller of it and each recording's last strain.
   double final_axial_strain = 0.15;

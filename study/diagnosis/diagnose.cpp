@@ -3,6 +3,7 @@
 // has the method).
 #include "study/diagnosis/diagnose.hpp"
 #include "study/diagnosis/failed_runs_summary.hpp"
+#include "study/diagnosis/linearised_start.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -387,6 +388,8 @@ class Driver {
     // The directions the base parameters can absorb.
     const int k = static_cast<int>(base_.free.size());
     Eigen::MatrixXd J(n, 0);
+    std::vector<int> direction_index;
+    std::vector<double> direction_step;
     const auto x0c = calibration::to_coded(base_.free, r_.base.best);
     const int per_probe = static_cast<int>(fitted_.size());
     for (int i = 0; i < k && !cancelled(); ++i) {
@@ -396,7 +399,8 @@ class Driver {
         break;
       }
       auto xc = x0c;
-      xc[static_cast<std::size_t>(i)] += xc[static_cast<std::size_t>(i)] > 0.5 ? -0.3 : 0.3;
+      const double step = xc[static_cast<std::size_t>(i)] > 0.5 ? -0.3 : 0.3;
+      xc[static_cast<std::size_t>(i)] += step;
       const auto e = ev0.evaluate({calibration::from_coded(base_.free, xc)}, fitted_, seed, "direction", calibration::Fidelity::high).front();
       r_.runs_used += e.new_runs;
       const auto v = vector_of(e.runs, base_);
@@ -406,7 +410,13 @@ class Driver {
       }
       J.conservativeResize(n, J.cols() + 1);
       J.col(J.cols() - 1) = as_eigen(v) - b;
+      direction_index.push_back(i);
+      direction_step.push_back(step);
     }
+    linearisation_.directions = J;
+    linearisation_.direction_index = direction_index;
+    linearisation_.direction_step = direction_step;
+    linearisation_.recorded = as_eigen(recorded);
     Eigen::MatrixXd Q(n, 0);
     if (J.cols() > 0) {
       Eigen::HouseholderQR<Eigen::MatrixXd> qr(J);
@@ -488,10 +498,75 @@ class Driver {
           c.signature.substr(0, c.signature.find('.')), 100.0 * rc.score, amplitude,
           amplitude > 0 ? "same sense as the mismatch" : "opposite sense: it would make the fit worse", where);
       log(fmt::format("   {}: score {:.3f} (amplitude {:+.2f})", name, rc.score, amplitude));
+      // Where its re-calibration also starts (linearised_start.hpp).
+      linearisation_.signatures[name] = sig;
+      auto point = x0c;
+      for (const auto& p : c.parameters) point.push_back(coded_off(p));
+      const auto li = linearisation_at(c, point, residual, true);
+      if (const auto start = linearised_start(li)) rc.linearised_start = calibration::from_coded(sc.free, start->coded);
       r_.ranking.push_back(rc);
     }
     std::stable_sort(r_.ranking.begin(), r_.ranking.end(),
                      [](const RankedCandidate& a, const RankedCandidate& b) { return a.score > b.score; });
+  }
+
+  static double coded_off(const CandidateParameter& p) {
+    return calibration::to_coded({{p.key, p.lower, p.upper, p.log_scale}}, {p.off_value})[0];
+  }
+
+  // The linearised model's step for candidate c from `point_coded` (base
+  // parameters then c's), with the residual measured there.
+  LinearisedStartInput linearisation_at(const Candidate& c, std::vector<double> point_coded, Eigen::VectorXd residual,
+                                        bool first) const {
+    LinearisedStartInput li;
+    li.directions = linearisation_.directions;
+    li.direction_index = linearisation_.direction_index;
+    li.direction_step = linearisation_.direction_step;
+    li.residual = std::move(residual);
+    li.signature = linearisation_.signatures.at(c.name);
+    li.point_coded = std::move(point_coded);
+    for (const auto& p : c.parameters) {
+      const std::vector<calibration::FreeParameter> one{{p.key, p.lower, p.upper, p.log_scale}};
+      li.signature_step_coded.push_back(calibration::to_coded(one, {p.probe_value})[0] - coded_off(p));
+    }
+    li.require_positive = first;
+    return li;
+  }
+
+  // The linearised joint fits of candidate rc, each a start and a finalist
+  // of its re-calibration (linearised_start.hpp): the first from the base
+  // answer, then chord steps (the same directions and signature, the
+  // residual measured at the point reached, at the design's first seed),
+  // at most kLinearisedPoints, ending when a step moves less than 0.02 in
+  // coded units or a run fails. Returns the points (key units) and adds
+  // the runs they cost to `runs`.
+  std::vector<std::vector<double>> linearised_points(const RankedCandidate& rc, const Candidate& c,
+                                                     const CalibrationSpec& sc, calibration::DbEvaluator& ev,
+                                                     int run_cap, int& runs) {
+    // Three points: the first step and two corrections, a handful of runs
+    // beside a re-calibration's tens.
+    constexpr int kLinearisedPoints = 3;
+    std::vector<std::vector<double>> points;
+    if (rc.linearised_start.empty() || !linearisation_.signatures.count(c.name)) return points;
+    points.push_back(rc.linearised_start);
+    const std::vector<std::uint64_t> seed{d_.seeds.front()};
+    const int per_point = static_cast<int>(fitted_.size());
+    while (static_cast<int>(points.size()) < kLinearisedPoints && !cancelled() && runs + per_point <= run_cap) {
+      const auto e = ev.evaluate({points.back()}, fitted_, seed, "linearised " + c.name, calibration::Fidelity::high).front();
+      r_.runs_used += e.new_runs;
+      runs += e.new_runs;
+      const auto v = vector_of(e.runs, sc);
+      if (v.empty()) break;
+      const auto at = calibration::to_coded(sc.free, points.back());
+      const Eigen::VectorXd here = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+      const auto next = linearised_start(linearisation_at(c, at, linearisation_.recorded - here, false));
+      if (!next) break;
+      double moved = 0.0;
+      for (std::size_t j = 0; j < at.size(); ++j) moved = std::max(moved, std::abs(next->coded[j] - at[j]));
+      if (moved < 0.02) break;
+      points.push_back(calibration::from_coded(sc.free, next->coded));
+    }
+    return points;
   }
 
   // The calibrated strength of the candidate's effect relative to its
@@ -639,6 +714,21 @@ class Driver {
       // where the base fit is, which a few space-filling points in a space
       // of one more dimension do not tell it.
       auto copts = calibrate_options(sc);
+      // First the joint fits of the linearised model (linearised_start.hpp),
+      // which move the base parameters back as the candidate takes over;
+      // they compete with the search's best for its answer at a packing
+      // neither was searched on (CalibrateOptions::finalists).
+      int linearised_runs = 0;
+      const auto joint = linearised_points(rc, c, sc, ev, share / 4, linearised_runs);
+      sc.budget_runs = share - linearised_runs;
+      for (const auto& x : joint) {
+        std::string at;
+        for (std::size_t j = 0; j < sc.free.size(); ++j)
+          at += fmt::format("{}{} = {:.4g}", at.empty() ? "" : ", ", sc.free[j].key, x[j]);
+        log("   linearised joint fit: " + at);
+        copts.initial_points.push_back(x);
+      }
+      copts.finalists = joint;
       for (std::size_t j = base_.free.size(); j < sc.free.size(); ++j)
         for (double t : {-0.5, 0.0, 0.5}) {
           auto xc = calibration::to_coded(base_.free, r_.base.best);
@@ -818,6 +908,16 @@ class Driver {
   Decision decision_;
   bool decided_ = false;
   DiagnosisResult r_;
+  // The linearised model at the base answer (signatures(), step 4): where
+  // each candidate's re-calibration also starts (linearised_start.hpp).
+  struct Linearisation {
+    Eigen::MatrixXd directions;
+    std::vector<int> direction_index;
+    std::vector<double> direction_step;
+    Eigen::VectorXd recorded;
+    std::map<std::string, Eigen::VectorXd> signatures;
+  };
+  Linearisation linearisation_;
 };
 
 }  // namespace

@@ -55,6 +55,11 @@ struct RankedCandidate {
   std::vector<std::pair<std::string, double>> parameters;  // its calibrated values (base + own), when re-calibrated
   std::vector<std::string> on_bound;  // of those, the keys on a bound (calibration::keys_on_bound)
   std::string stop_reason;
+  // The joint fit of the linearised model at the base answer (key units,
+  // base parameters then its own; linearised_start.hpp), where its
+  // re-calibration also starts; empty when its signature points against the
+  // residual.
+  std::vector<double> linearised_start;
   // "named", "equivalent" (qualifies too, not named), "ruled_out", "implausible", "untested", "not_modelled" (not
   // among the leading), "not_applicable", "not_examined" (the base fits).
   std::string status = "not_modelled";

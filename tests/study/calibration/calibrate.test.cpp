@@ -505,3 +505,68 @@ TEST_CASE("a multi-fidelity calibration explores on small specimens and answers 
   CHECK(j["fidelity"]["low_fidelity_runs"] == 32);
   CHECK(j["history"][0]["fidelity"] == "low");
 }
+
+namespace {
+
+// At the design's seed (1) the "lucky" point's runs come out as the
+// truth's, as one packing's luck can make a wrong point look right; at any
+// other seed every point gives its own curves.
+class LuckyEvaluator final : public Evaluator {
+ public:
+  LuckyEvaluator(ModelEvaluator& inner, std::vector<double> lucky, std::vector<double> truth)
+      : inner_(inner), lucky_(std::move(lucky)), truth_(std::move(truth)) {}
+  std::vector<Evaluation> evaluate(const std::vector<std::vector<double>>& points, const std::vector<int>& targets,
+                                   const std::vector<std::uint64_t>& seeds, const std::string& origin,
+                                   Fidelity fidelity) override {
+    std::vector<Evaluation> out;
+    for (const auto& v : points) {
+      const bool lucky = seeds == std::vector<std::uint64_t>{1} && std::abs(v[0] - lucky_[0]) < 1e-9;
+      auto e = inner_.evaluate({lucky ? truth_ : v}, targets, seeds, origin, fidelity).front();
+      e.values = v;
+      out.push_back(std::move(e));
+    }
+    return out;
+  }
+  std::vector<Evaluation> stored(const std::vector<int>&, const std::vector<std::uint64_t>&, Fidelity) override {
+    return {};
+  }
+
+ private:
+  ModelEvaluator& inner_;
+  std::vector<double> lucky_, truth_;
+};
+
+}  // namespace
+
+TEST_CASE("finalists compete with the search's luckiest point at a packing none was searched on",
+          "[calibration][finalists]") {
+  const std::vector<double> truth{0.5, 100.0, 0.2};
+  const std::vector<double> lucky{0.8, 100.0, 0.2};
+  auto spec = three_parameter_spec(truth, 0.9, 40);
+  ModelEvaluator model(spec, 0.0);
+  LuckyEvaluator ev(model, lucky, truth);
+  CalibrateOptions o;
+  o.initial_points = {lucky, truth};  // the lucky point first: the search's best on a tie
+  SECTION("without finalists the lucky point is the answer") {
+    const auto r = calibrate(spec, {1}, ev, o);
+    REQUIRE_FALSE(r.best.empty());
+    CHECK(r.best[0] == Approx(lucky[0]));
+  }
+  SECTION("with the truth a finalist, the selection seed exposes the lucky point") {
+    o.finalists = {truth};
+    const auto r = calibrate(spec, {1}, ev, o);
+    REQUIRE_FALSE(r.best.empty());
+    CHECK(r.best[0] == Approx(truth[0]).margin(1e-9));
+    CHECK(r.best_misfit == Approx(0.0).margin(1e-12));
+    const bool noted = std::any_of(r.notes.begin(), r.notes.end(), [](const std::string& n) {
+      return n.find("selection seed 2001") != std::string::npos && n.find("finalist 1 chosen") != std::string::npos;
+    });
+    CHECK(noted);
+    // The selection runs are not search points: no finite misfit of theirs in the history.
+    for (const auto& e : r.history)
+      if (e.origin == "selection") CHECK_FALSE(std::isfinite(e.misfit));
+    // The replicates judge the finalist.
+    for (const auto& e : r.history)
+      if (e.origin == "replicate") CHECK(e.values[0] == Approx(truth[0]).margin(1e-9));
+  }
+}
