@@ -86,6 +86,7 @@ suffix=""
 [[ -n "$modulus" ]] && suffix="${suffix}_E$modulus"
 [[ -n "$pressures" ]] && suffix="${suffix}_p${pressures//,/-}"
 [[ -n "$strain" ]] && suffix="${suffix}_strain$strain"
+[[ -n "$particles" ]] && suffix="${suffix}_n$particles"
 results="$here/results/diagnosis"
 mkdir -p "$results"
 start_all=$(date +%s.%N)

@@ -6,6 +6,7 @@
 // answer on a bound widens the bound (extend_bounds) and the search goes on
 // while the budget, in runs and particle-timesteps, lasts.
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <fmt/core.h>
 #include <limits>
@@ -468,8 +469,25 @@ class Loop {
     return widened;
   }
 
+  // A point's misfit per packing: the overall misfit of each seed's runs,
+  // their mean (as the diagnosis judges); NaN when a run failed.
+  double mean_per_seed_misfit(const std::vector<TestRun>& runs) const {
+    std::map<std::uint64_t, std::vector<TestMisfit>> by_seed;
+    for (const auto& run : runs) {
+      if (!run.ok) return kNaN;
+      by_seed[run.seed].push_back(run.misfit);
+    }
+    double sum = 0.0;
+    for (const auto& [seed, tests] : by_seed) {
+      if (tests.size() != fitted_.size()) return kNaN;
+      sum += overall_misfit(tests);
+    }
+    return by_seed.empty() ? kNaN : sum / static_cast<double>(by_seed.size());
+  }
+
   // CalibrateOptions::finalists: the answer among the search's best and
-  // the finalists that were evaluated, chosen at the selection seed.
+  // the finalists evaluated at every design seed, chosen at the selection
+  // seed by the mean misfit per packing over the design's seeds and it.
   void choose_among_finalists() {
     if (o_.finalists.empty() || cancelled()) return;
     const auto same = [&](const std::vector<double>& a, const std::vector<double>& b) {
@@ -479,18 +497,23 @@ class Loop {
         if (std::abs(ca[i] - cb[i]) > 1e-9) return false;
       return true;
     };
-    std::vector<Evaluation> contenders;  // copies: the history grows below
-    const auto add_contender = [&](const std::vector<double>& v) {
-      for (const auto& c : contenders)
-        if (same(c.values, v)) return;
+    struct Contender {
+      std::vector<double> values;
+      std::vector<TestRun> runs;  // at the design's seeds
+      double misfit = kNaN;       // the search's, at the design's seeds
+      std::string name;           // for the note
+    };
+    std::vector<Contender> contenders{{r_.best, r_.best_runs, r_.best_misfit, "the search's best"}};
+    for (std::size_t f = 0; f < o_.finalists.size(); ++f) {
+      const auto& v = o_.finalists[f];
+      if (std::any_of(contenders.begin(), contenders.end(), [&](const Contender& c) { return same(c.values, v); }))
+        continue;
       for (const auto& e : r_.history)
         if (e.fidelity == Fidelity::high && std::isfinite(e.misfit) && e.origin != "replicate" && same(e.values, v)) {
-          contenders.push_back(e);
-          return;
+          contenders.push_back({e.values, e.runs, e.misfit, fmt::format("finalist {}", f + 1)});
+          break;
         }
-    };
-    add_contender(r_.best);
-    for (const auto& f : o_.finalists) add_contender(f);
+    }
     if (contenders.size() < 2) return;
     std::vector<std::vector<double>> points;
     double steps = 0.0;
@@ -499,7 +522,7 @@ class Loop {
       steps += steps_at(c.values, fitted_, 1);
     }
     const int cost = static_cast<int>(points.size() * fitted_.size());
-    if (r_.runs_used + cost + replicate_cost_ > spec_.budget_runs ||
+    if (r_.runs_used + cost + replicate_cost_ + holdout_cost_ > spec_.budget_runs ||
         r_.particle_steps_used + steps > spec_.budget_particle_steps.value_or(std::numeric_limits<double>::infinity())) {
       const std::string note =
           fmt::format("no budget left to choose among the search's best and {} finalist(s): the search's best is the answer",
@@ -510,18 +533,22 @@ class Loop {
     }
     const std::uint64_t selection_seed = seeds_.back() + 2000;
     auto evs = ev_.evaluate(points, fitted_, {selection_seed}, "selection", Fidelity::high);
+    // A contender whose selection run failed is out; the search's best
+    // stays the answer when its own failed (nothing then judges it).
     std::size_t winner = 0;
     double winner_misfit = kNaN;
-    bool failed = evs.size() != contenders.size();  // a failed run judges nothing: the search's best is kept
-    const double n = static_cast<double>(seeds_.size());
+    bool best_failed = false;
     std::string scores;
     for (std::size_t i = 0; i < evs.size() && i < contenders.size(); ++i) {
       pay(evs[i]);
-      const double at_selection = misfit_over(evs[i], fitted_);
-      const double mean = (n * contenders[i].misfit + at_selection) / (n + 1.0);
-      scores += fmt::format("{}{:.4f}", i ? ", " : "", mean);
-      if (!std::isfinite(mean)) failed = true;
-      if (std::isfinite(mean) && (!std::isfinite(winner_misfit) || mean < winner_misfit)) {
+      std::vector<TestRun> both = contenders[i].runs;
+      both.insert(both.end(), evs[i].runs.begin(), evs[i].runs.end());
+      const double mean = mean_per_seed_misfit(both);
+      scores += fmt::format("{}{} {:.4f}", i ? ", " : "", contenders[i].name, mean);
+      if (i == 0) {
+        best_failed = !std::isfinite(mean);
+        winner_misfit = mean;
+      } else if (!best_failed && std::isfinite(mean) && mean < winner_misfit) {
         winner = i;
         winner_misfit = mean;
       }
@@ -529,16 +556,11 @@ class Loop {
       r_.history.push_back(std::move(evs[i]));
     }
     const std::string note = fmt::format(
-        "the answer chosen among the search's best and {} finalist(s) at the selection seed {}: mean misfits {} (the "
-        "search's best first); {}",
-        contenders.size() - 1, selection_seed, scores,
-        failed ? std::string("a run failed, the search's best kept")
-        : winner == 0 ? std::string("the search's best kept")
-                      : fmt::format("finalist {} chosen", winner));
-    if (failed) winner = 0;
+        "the answer chosen at the selection seed {} by the mean misfit per packing: {}; the answer: {}{}",
+        selection_seed, scores, contenders[winner].name, best_failed ? " (its own selection run failed)" : "");
     r_.notes.push_back(note);
     log(note);
-    if (winner == 0 || !std::isfinite(winner_misfit)) return;
+    if (winner == 0) return;
     r_.best = contenders[winner].values;
     r_.best_misfit = contenders[winner].misfit;
     r_.best_runs = contenders[winner].runs;

@@ -510,6 +510,10 @@ class Driver {
                      [](const RankedCandidate& a, const RankedCandidate& b) { return a.score > b.score; });
   }
 
+  // The linearised joint fits per candidate: the first step and two
+  // corrections, a handful of runs beside a re-calibration's tens.
+  static constexpr int kLinearisedPoints = 3;
+
   static double coded_off(const CandidateParameter& p) {
     return calibration::to_coded({{p.key, p.lower, p.upper, p.log_scale}}, {p.off_value})[0];
   }
@@ -543,9 +547,6 @@ class Driver {
   std::vector<std::vector<double>> linearised_points(const RankedCandidate& rc, const Candidate& c,
                                                      const CalibrationSpec& sc, calibration::DbEvaluator& ev,
                                                      int run_cap, int& runs) {
-    // Three points: the first step and two corrections, a handful of runs
-    // beside a re-calibration's tens.
-    constexpr int kLinearisedPoints = 3;
     std::vector<std::vector<double>> points;
     if (rc.linearised_start.empty() || !linearisation_.signatures.count(c.name)) return points;
     points.push_back(rc.linearised_start);
@@ -556,7 +557,10 @@ class Driver {
       r_.runs_used += e.new_runs;
       runs += e.new_runs;
       const auto v = vector_of(e.runs, sc);
-      if (v.empty()) break;
+      if (v.empty()) {
+        points.pop_back();  // a point whose run failed can neither start nor compete
+        break;
+      }
       const auto at = calibration::to_coded(sc.free, points.back());
       const Eigen::VectorXd here = Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
       const auto next = linearised_start(linearisation_at(c, at, linearisation_.recorded - here, false));
@@ -718,8 +722,12 @@ class Driver {
       // which move the base parameters back as the candidate takes over;
       // they compete with the search's best for its answer at a packing
       // neither was searched on (CalibrateOptions::finalists).
+      // Their runs come out of what the search could spare beyond its
+      // least and the choice among finalists, at most a quarter of the share.
+      const int spare = share - least_calibration_runs(sc.free.size()) -
+                        static_cast<int>(fitted_.size()) * (1 + kLinearisedPoints);
       int linearised_runs = 0;
-      const auto joint = linearised_points(rc, c, sc, ev, share / 4, linearised_runs);
+      const auto joint = linearised_points(rc, c, sc, ev, std::clamp(spare, 0, share / 4), linearised_runs);
       sc.budget_runs = share - linearised_runs;
       for (const auto& x : joint) {
         std::string at;

@@ -8,7 +8,8 @@
 // of its probe and the base moved by J c predicts base + J c + a s, so the
 // best joint move solves min |r - J c - a s|^2: a = <P s, P r> / |P s|^2
 // with P the projection off J's span (the amplitude the score reports),
-// then c = J^+ (r - a s). Why it is needed: a candidate that trades off
+// then c = J^+ (r - a s), the base move c_j times each
+// direction's coded step, held to kMaxBaseMove. Why it is needed: a candidate that trades off
 // against a base parameter (asperity wear or end restraint against the
 // sliding friction: the base took mu down or up to mimic them) fits best
 // with that parameter moved back, which a line through the base answer
@@ -23,6 +24,9 @@
 #include <Eigen/Dense>
 
 namespace triaxcal::study::diagnosis {
+
+// The largest move of a base parameter in one step, coded units.
+inline constexpr double kMaxBaseMove = 0.5;
 
 struct LinearisedStartInput {
   Eigen::MatrixXd directions;         // J: one column per measured base direction
@@ -48,8 +52,8 @@ struct LinearisedStart {
   std::vector<double> coded;  // base parameters then the candidate's, coded and clipped to [-1, 1]
 };
 
-// Empty when the signature has no part off J's span, or (require_positive)
-// points against the residual. Later steps from the point reached (the
+// Empty when the signature has no part off J's span, (require_positive)
+// points against the residual, or the step is not finite. Later steps from the point reached (the
 // chord method: the same J and s, the residual measured there) correct the
 // first for the model's curvature.
 std::optional<LinearisedStart> linearised_start(const LinearisedStartInput& in);

@@ -523,6 +523,11 @@ class LuckyEvaluator final : public Evaluator {
       const bool lucky = seeds == std::vector<std::uint64_t>{1} && std::abs(v[0] - lucky_[0]) < 1e-9;
       auto e = inner_.evaluate({lucky ? truth_ : v}, targets, seeds, origin, fidelity).front();
       e.values = v;
+      if (fail_selection_of && seeds == std::vector<std::uint64_t>{2001} && std::abs(v[0] - *fail_selection_of) < 1e-9)
+        for (auto& run : e.runs) {
+          run.ok = false;
+          run.error = "particle escaped";
+        }
       out.push_back(std::move(e));
     }
     return out;
@@ -530,6 +535,7 @@ class LuckyEvaluator final : public Evaluator {
   std::vector<Evaluation> stored(const std::vector<int>&, const std::vector<std::uint64_t>&, Fidelity) override {
     return {};
   }
+  std::optional<double> fail_selection_of;  // the mu of a point whose runs fail at the selection seed
 
  private:
   ModelEvaluator& inner_;
@@ -559,14 +565,38 @@ TEST_CASE("finalists compete with the search's luckiest point at a packing none 
     CHECK(r.best[0] == Approx(truth[0]).margin(1e-9));
     CHECK(r.best_misfit == Approx(0.0).margin(1e-12));
     const bool noted = std::any_of(r.notes.begin(), r.notes.end(), [](const std::string& n) {
-      return n.find("selection seed 2001") != std::string::npos && n.find("finalist 1 chosen") != std::string::npos;
+      return n.find("selection seed 2001") != std::string::npos && n.find("the answer: finalist 1") != std::string::npos;
     });
     CHECK(noted);
     // The selection runs are not search points: no finite misfit of theirs in the history.
     for (const auto& e : r.history)
       if (e.origin == "selection") CHECK_FALSE(std::isfinite(e.misfit));
     // The replicates judge the finalist.
-    for (const auto& e : r.history)
-      if (e.origin == "replicate") CHECK(e.values[0] == Approx(truth[0]).margin(1e-9));
+    const auto replicate = std::find_if(r.history.begin(), r.history.end(),
+                                        [](const Evaluation& e) { return e.origin == "replicate"; });
+    REQUIRE(replicate != r.history.end());
+    CHECK(replicate->values[0] == Approx(truth[0]).margin(1e-9));
+    CHECK(r.runs_used <= spec.budget_runs);
+  }
+  SECTION("a finalist that is the search's best costs no selection run") {
+    o.initial_points = {truth};
+    o.finalists = {truth};
+    const auto r = calibrate(spec, {1}, ev, o);
+    CHECK(std::none_of(r.history.begin(), r.history.end(), [](const Evaluation& e) { return e.origin == "selection"; }));
+  }
+  SECTION("a finalist whose selection run fails is out") {
+    o.finalists = {truth};
+    ev.fail_selection_of = truth[0];
+    const auto r = calibrate(spec, {1}, ev, o);
+    REQUIRE_FALSE(r.best.empty());
+    CHECK(r.best[0] == Approx(lucky[0]));
+    SECTION("and the search's best is kept when its own fails") {
+      ev.fail_selection_of = lucky[0];
+      const auto again = calibrate(spec, {1}, ev, o);
+      CHECK(again.best[0] == Approx(lucky[0]));
+      CHECK(std::any_of(again.notes.begin(), again.notes.end(), [](const std::string& n) {
+        return n.find("its own selection run failed") != std::string::npos;
+      }));
+    }
   }
 }

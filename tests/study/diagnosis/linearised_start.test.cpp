@@ -51,13 +51,29 @@ TEST_CASE("linearised start: an exactly linear model gives back its base move an
   CHECK(start->coded[2] == Approx(-1.0 + 0.8 * 1.0).margin(1e-9));
 }
 
-TEST_CASE("linearised start: clipped to the bounds", "[diagnosis]") {
-  const auto in = linear_model(1.6, 5.0, 0.0);
+TEST_CASE("linearised start: a long base move is held to 0.5 coded and the point clipped to the bounds", "[diagnosis]") {
+  auto in = linear_model(1.6, 5.0, 2.5);  // moves 1.5 and -0.75 coded
+  in.point_coded[0] = 0.8;
   const auto start = linearised_start(in);
   REQUIRE(start);
+  // Scaled by 0.5 / 1.5, the direction kept: +0.5 (clipped at 1) and -0.25.
   CHECK(start->coded[0] == 1.0);
-  CHECK(start->coded[1] == Approx(0.7).margin(1e-9));
+  CHECK(start->coded[1] == Approx(0.7 - 0.25).margin(1e-9));
+  // The candidate's own move is not held: -1 + 1.6.
   CHECK(start->coded[2] == Approx(0.6).margin(1e-9));
+}
+
+TEST_CASE("linearised start: two base parameters that act alike share the move", "[diagnosis]") {
+  auto in = linear_model(0.8, 0.0, 0.0);
+  in.directions.col(1) = in.directions.col(0);  // J rank-deficient
+  in.direction_step = {0.3, 0.3};
+  in.residual = in.directions.col(0) * 0.4 + 0.8 * in.signature;
+  const auto start = linearised_start(in);
+  REQUIRE(start);
+  CHECK(start->amplitude == Approx(0.8).margin(1e-9));
+  // The minimum-norm split of 0.4 steps: 0.2 each, 0.06 coded.
+  CHECK(start->coded[0] == Approx(0.1 + 0.06).margin(1e-9));
+  CHECK(start->coded[1] == Approx(0.7 + 0.06).margin(1e-9));
 }
 
 TEST_CASE("linearised start: none when the signature points against the residual", "[diagnosis]") {
