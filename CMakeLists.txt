@@ -3,7 +3,7 @@ project(triaxcal VERSION 0.1.0 LANGUAGES CXX)
 
 # Engine version: part of every run's identity (docs/design.md section 7), so a
 # change that can alter a result must bump it.
-set(TRIAXCAL_ENGINE_VERSION "0.2.3")
+set(TRIAXCAL_ENGINE_VERSION "0.2.4")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -41,6 +41,15 @@ double TriaxialCell::height(const Simulation& sim) const {
   return plane(sim, kTopPlaten).point.z - plane(sim, kBottomPlaten).point.z;
 }
 
+double TriaxialCell::confining_stress(const Simulation& sim) const {
+  double force = 0.0, area = 0.0;
+  for (std::size_t w : servo_walls()) {
+    force += sim.walls()[w].normal_force;
+    area += wall_area(sim, w);
+  }
+  return force / area;
+}
+
 double TriaxialCell::axial_stress(const Simulation& sim) const {
   const auto& w = sim.walls();
   return 0.5 * (w[kBottomPlaten].normal_force + w[kTopPlaten].normal_force) / cross_section(sim);
@@ -135,16 +144,6 @@ std::vector<double> CylinderCell::lateral_stresses(const Simulation& sim) const 
   return out;
 }
 
-double CylinderCell::mean_lateral_stress(const Simulation& sim) const {
-  double force = 0.0, area = 0.0;
-  for (int k = 0; k < rings_; ++k) {
-    const std::size_t w = first_lateral() + static_cast<std::size_t>(k);
-    force += sim.walls()[w].normal_force;
-    area += wall_area(sim, w);
-  }
-  return force / area;
-}
-
 std::vector<std::size_t> CylinderCell::servo_walls() const {
   std::vector<std::size_t> out;
   for (int k = 0; k < rings_; ++k) out.push_back(first_lateral() + static_cast<std::size_t>(k));
@@ -202,15 +201,6 @@ std::vector<double> BoxCell::lateral_stresses(const Simulation& sim) const {
   std::vector<double> out;
   for (std::size_t w = kXMin; w <= kYMax; ++w) out.push_back(sim.walls()[w].normal_force / wall_area(sim, w));
   return out;
-}
-
-double BoxCell::mean_lateral_stress(const Simulation& sim) const {
-  double force = 0.0, area = 0.0;
-  for (std::size_t w = kXMin; w <= kYMax; ++w) {
-    force += sim.walls()[w].normal_force;
-    area += wall_area(sim, w);
-  }
-  return force / area;
 }
 
 std::vector<std::size_t> BoxCell::servo_walls() const { return {kXMax, kYMax}; }

@@ -41,8 +41,16 @@ class TriaxialCell {
   [[nodiscard]] double axial_stress(const Simulation& sim) const;
   // Normal stress on each lateral wall or ring [Pa].
   [[nodiscard]] virtual std::vector<double> lateral_stresses(const Simulation& sim) const = 0;
-  // Mean lateral stress weighted by area [Pa].
-  [[nodiscard]] virtual double mean_lateral_stress(const Simulation& sim) const = 0;
+  // sigma3 of the test [Pa]: the area-weighted mean normal stress on the
+  // servo-controlled lateral walls, the stress the test applies (a
+  // laboratory's cell pressure). A box's fixed walls are reactions: with
+  // friction on the platens they also carry the platens' shear traction,
+  // which pushes the specimen toward them as it spreads out toward the
+  // servo walls (platen friction 0.3, sigma3 100 kPa: the four lateral
+  // walls' mean rose to 143 kPa by 10 % axial strain while the servo walls
+  // held 100; bench/README.md), so that mean is not the confining
+  // stress. For a cylinder every ring is servo-controlled.
+  [[nodiscard]] double confining_stress(const Simulation& sim) const;
 
   // Lateral walls are walls first_lateral() .. walls().size() - 1.
   [[nodiscard]] static constexpr std::size_t first_lateral() { return 2; }
@@ -82,7 +90,6 @@ class CylinderCell final : public TriaxialCell {
   void update(Simulation& sim) const override;
   [[nodiscard]] double volume(const Simulation& sim) const override;
   [[nodiscard]] std::vector<double> lateral_stresses(const Simulation& sim) const override;
-  [[nodiscard]] double mean_lateral_stress(const Simulation& sim) const override;
   [[nodiscard]] std::vector<std::size_t> servo_walls() const override;
   [[nodiscard]] double wall_area(const Simulation& sim, std::size_t wall) const override;
   [[nodiscard]] double crossing_distance(const Simulation& sim, std::size_t wall) const override;
@@ -111,7 +118,6 @@ class BoxCell final : public TriaxialCell {
   void update(Simulation& sim) const override;
   [[nodiscard]] double volume(const Simulation& sim) const override;
   [[nodiscard]] std::vector<double> lateral_stresses(const Simulation& sim) const override;
-  [[nodiscard]] double mean_lateral_stress(const Simulation& sim) const override;
   [[nodiscard]] std::vector<std::size_t> servo_walls() const override;
   [[nodiscard]] double wall_area(const Simulation& sim, std::size_t wall) const override;
   [[nodiscard]] double crossing_distance(const Simulation& sim, std::size_t wall) const override;

@@ -197,7 +197,7 @@ ShearRow TestRun::sample(double h0, double v0, const MiddleLayers& gauge, double
   r.middle_volumetric_strain = m.middle.volumetric;
   r.middle_radial_strain = m.middle.radial;
   r.sigma1_kPa = cell_->axial_stress(sim) / 1e3;
-  r.sigma3_kPa = cell_->mean_lateral_stress(sim) / 1e3;
+  r.sigma3_kPa = cell_->confining_stress(sim) / 1e3;
   r.deviator_kPa = r.sigma1_kPa - r.sigma3_kPa;
   // Love-Weber stress of the middle three layers (between their bounding planes).
   const auto mid = gauge.middle_layer_indices();

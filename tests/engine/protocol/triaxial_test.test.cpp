@@ -184,6 +184,31 @@ TEST_CASE("wall friction acts in shear only: a box consolidates as with smooth w
   CHECK(b.rows.back().deviator_kPa > a.rows.back().deviator_kPa);
 }
 
+TEST_CASE("sigma3 of a rough-platen box is the stress its servo walls hold and not its fixed walls", "[protocol][triaxial]") {
+  // The specimen spreads toward the servo walls x_max and y_max; rough
+  // platens hold it back, and the fixed walls x_min and y_min take that
+  // traction on top of sigma3. sigma3 is the stress the test applies (the
+  // servo walls'), as in a laboratory and in LIGGGHTS' recordings; the four
+  // walls' mean climbed 43 % above it on 8,000 spheres (bench/README.md).
+  TriaxialSpec s = small_dense_spec();
+  s.shape = SpecimenShape::box;
+  s.diameter = 0.012;
+  s.height = 0.012;
+  s.particle_count = 400;
+  s.final_axial_strain = 0.06;
+  s.output_rows = 12;
+  s.measurement = StrainMeasurement::global;
+  s.lateral_rings = 1;
+  s.platen_friction = 0.8;
+  const TriaxialResult r = run_triaxial_test(s);
+  REQUIRE(r.rows.size() > 6);
+  for (std::size_t k = r.rows.size() / 2; k < r.rows.size(); ++k) {
+    INFO("row " << k << " at eps_a " << r.rows[k].axial_strain);
+    CHECK(r.rows[k].sigma3_kPa == Approx(100.0).epsilon(0.03));
+    CHECK(r.rows[k].deviator_kPa == Approx(r.rows[k].sigma1_kPa - r.rows[k].sigma3_kPa));
+  }
+}
+
 TEST_CASE("asperity wear acts in shear only: the state at shear is the one without wear", "[protocol][triaxial][wear]") {
   // The packing and its consolidation are the same bit for bit with wear on
   // (study/run_key.cpp shares their keys on that ground); only the shear
