@@ -42,7 +42,15 @@
 # Usage: bench/peers/compare.sh [--strain 0.10] [--packings "reference triaxcal"]
 #          [--rolling "none epsd2"] [--no-diagnostics] [--no-throughput]
 #          [--reps 2] [--cores 1] [--kp 1.0] [--ki 1000]
-#          [--rolling-stiffness liggghts|ai2011]
+#          [--rolling-stiffness liggghts|ai2011] [--platen-friction MU_P]
+#
+# --platen-friction MU_P: both engines shear with friction MU_P between the
+# spheres and the two platens (the lateral walls stay frictionless): the
+# catalog's end restraint on the H/D = 1 box, compared on one packing.
+# LIGGGHTS gives the platens their own atom type (shear.liggghts PTYPE 3,
+# a model file with the same material); triaxcal sets
+# boundary.platen_friction, which acts in shear only (the packing is loaded
+# consolidated, as LIGGGHTS's is).
 # Environment: TRIAXCAL_BUILD (a build folder; default: build/ via
 # scripts/build.sh), PEERS_WORK (default bench/peers/work).
 # Last line: speed_ratio_1core=R1 speed_ratio_2core=R2 agreement=pass|fail
@@ -54,7 +62,7 @@ work="${PEERS_WORK:-$here/work}"
 
 strain=0.10; packings="reference triaxcal"; rolling_models="none epsd2"
 diagnostics=1; do_throughput=1; reps=2; cores=1
-kp=1.0; ki=1000; stiffness=liggghts
+kp=1.0; ki=1000; stiffness=liggghts; platen_mu=0
 args=("$@")
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -68,6 +76,7 @@ while [ $# -gt 0 ]; do
     --kp) kp="$2"; shift 2 ;;
     --ki) ki="$2"; shift 2 ;;
     --rolling-stiffness) stiffness="$2"; shift 2 ;;
+    --platen-friction) platen_mu="$2"; shift 2 ;;
     -h|--help) sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
     *) echo "compare.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
   esac
@@ -117,7 +126,7 @@ summary="$work/summary.md"
   echo
   cmdline="bench/peers/compare.sh"; [ ${#args[@]} -eq 0 ] || cmdline+=$(printf ' %q' "${args[@]}")
   echo "Command: \`${TRIAXCAL_BUILD:+TRIAXCAL_BUILD=$TRIAXCAL_BUILD }$cmdline\`; strain $strain, LIGGGHTS servo kp $kp ki $ki," \
-       "triaxcal epsd2 stiffness $stiffness."
+       "triaxcal epsd2 stiffness $stiffness, platen friction $platen_mu."
   echo
 } > "$summary"
 
@@ -166,7 +175,7 @@ porosity = 0.40
 psd = [[1.0, 0.0], [2.0, 1.0]]
 preparation_friction = 0.0
 [boundary]
-platen_friction = 0.0
+platen_friction = $platen_mu
 lateral_friction = 0.0
 wall_stiffness_ratio = 1.0
 wall_poisson_ratio = 0.25
@@ -237,8 +246,25 @@ run_liggghts() {
   [ "$r" = none ] || roll=1
   timing "$p"
   rm -rf "${dir:?}/$name"; mkdir -p "$dir/$name"
-  py liggghts-inputs "$work/packings/$p.liggghts.txt" "$dir/$name" > /dev/null
-  (cd "$dir/$name" && mpi "$cores" liggghts -in "$here/shear.liggghts" -var NSTEPS "$steps" -var ROLL $roll \
+  local model_args=()
+  if [ "$platen_mu" = 0 ]; then
+    py liggghts-inputs "$work/packings/$p.liggghts.txt" "$dir/$name" > /dev/null
+  else
+    # Type 3: the platens, friction platen_mu with the spheres; else the
+    # material block of shear.liggghts.
+    py liggghts-inputs "$work/packings/$p.liggghts.txt" "$dir/$name" 3 > /dev/null
+    local style="hertz tangential history"; [ "$roll" = 0 ] || style+=" rolling_friction epsd2"
+    cat > "$dir/$name/model.in" <<EOF
+fix pE  all property/global youngsModulus peratomtype $E $E $E
+fix pnu all property/global poissonsRatio peratomtype $NU $NU $NU
+fix pe  all property/global coefficientRestitution peratomtypepair 3 0.5 0.5 0.5 0.5 0.5 0.5 0.5 0.5 0.5
+fix pmu all property/global coefficientFriction peratomtypepair 3 0.5 0.0 $platen_mu 0.0 0.0 0.0 $platen_mu 0.0 0.0
+fix pmr all property/global coefficientRollingFriction peratomtypepair 3 $mu_r 0 0 0 0 0 0 0 0
+pair_style gran model $style
+EOF
+    model_args=(-var USEMODEL 1 -var MODEL model.in -var PTYPE 3)
+  fi
+  (cd "$dir/$name" && mpi "$cores" liggghts -in "$here/shear.liggghts" "${model_args[@]}" -var NSTEPS "$steps" -var ROLL $roll \
      -var MUR $mu_r -var DT "$dt" -var THERMO $thermo -var SIG3 "${sigma3_kpa}e3" -var ERATE $erate \
      -var KP "$k_p" -var KI "$k_i" -log log.liggghts > run.log 2>&1)
   py thermo2csv "$dir/$name/log.liggghts" "$dir/$name.csv" $sigma3_kpa
