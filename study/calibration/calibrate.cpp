@@ -92,13 +92,6 @@ class Loop {
     per_point_ = static_cast<int>(fitted_.size() * seeds_.size());
     replicate_cost_ = spec.replicate_seeds * static_cast<int>(fitted_.size());
     holdout_cost_ = static_cast<int>(holdout_.size() * seeds_.size());
-    // The choice among finalists: the search's best and each finalist once
-    // at the selection seed (CalibrateOptions::finalists).
-    selection_cost_ = o.finalists.empty() ? 0 : static_cast<int>((1 + o.finalists.size()) * fitted_.size());
-    // The answer's replicates and held-out tests, and the choice among
-    // finalists, are paid for first; the search gets what is left (at least
-    // one point).
-    search_budget_ = std::max(per_point_, spec.budget_runs - replicate_cost_ - holdout_cost_ - selection_cost_);
   }
 
   CalibrationResult run() {
@@ -129,7 +122,52 @@ class Loop {
   // Where the space-filling points run: on the small specimens when the
   // calibration has them (multi-fidelity), else on the design's.
   Fidelity exploring() const { return multi_fidelity() ? Fidelity::low : Fidelity::high; }
-  bool can_afford(int points) const { return r_.runs_used + points * per_point_ <= search_budget_; }
+  bool can_afford(int points) const { return r_.runs_used + points * per_point_ <= search_budget(); }
+
+  // ---- The choice among finalists (CalibrateOptions::finalists) ----
+  bool same_point(const std::vector<double>& a, const std::vector<double>& b) const {
+    if (a.size() != b.size()) return false;
+    const auto ca = to_coded(spec_.free, a), cb = to_coded(spec_.free, b);
+    for (std::size_t i = 0; i < ca.size(); ++i)
+      if (std::abs(ca[i] - cb[i]) > 1e-9) return false;
+    return true;
+  }
+  // A finalist's evaluation at the design's seeds, if it has one (a
+  // successful one first).
+  const Evaluation* finalist_evaluation(const std::vector<double>& v) const {
+    const Evaluation* any = nullptr;
+    for (const auto& e : r_.history) {
+      if (e.fidelity != Fidelity::high || e.origin == "replicate" || e.origin == "selection" || !same_point(e.values, v))
+        continue;
+      if (std::isfinite(e.misfit)) return &e;
+      if (!any) any = &e;
+    }
+    return any;
+  }
+  // Still able to win the choice: not the search's best itself, not
+  // failed, and not evaluated yet or within finalist_margin of the best.
+  // The best only improves, so a finalist out stays out.
+  bool finalist_in_contention(const std::vector<double>& v) const {
+    if (!r_.best.empty() && same_point(r_.best, v)) return false;
+    const Evaluation* e = finalist_evaluation(v);
+    if (!e) return true;
+    if (!std::isfinite(e->misfit)) return false;
+    return r_.best.empty() || !(e->misfit > r_.best_misfit + o_.finalist_margin);
+  }
+  // The search's best and each finalist in contention, once each at the
+  // selection seed; nothing when none is.
+  int selection_cost() const {
+    const auto alive = std::count_if(o_.finalists.begin(), o_.finalists.end(),
+                                     [&](const std::vector<double>& v) { return finalist_in_contention(v); });
+    return alive == 0 ? 0 : static_cast<int>((1 + alive) * static_cast<long>(fitted_.size()));
+  }
+  // The answer's replicates and held-out tests, and the choice among
+  // finalists, are paid for first; the search gets what is left (at least
+  // one point). What a finalist out of contention would have cost goes
+  // back to the search.
+  int search_budget() const {
+    return std::max(per_point_, spec_.budget_runs - replicate_cost_ - holdout_cost_ - selection_cost());
+  }
 
   // ---- The budget in particle-timesteps (estimated by the cost model) ----
   // The runs of `targets` at `values` at the design's seeds.
@@ -278,7 +316,7 @@ class Loop {
     if (missing > 0) {
       // On small specimens, at most half the points left: the other half
       // verifies on the design's.
-      const int left = (search_budget_ - r_.runs_used) / per_point_;
+      const int left = (search_budget() - r_.runs_used) / per_point_;
       missing = std::min(missing, multi_fidelity() ? left / 2 : left);
       auto lhs = latin_hypercube(std::max(missing, 1), k_, 0x5eed + static_cast<std::uint64_t>(k_));
       lhs.resize(static_cast<std::size_t>(std::max(missing, 0)));
@@ -405,7 +443,7 @@ class Loop {
 
   void direct() {
     r_.surrogate = "none (direct mode: NLopt BOBYQA evaluates the DEM misfit itself)";
-    const int max_eval = std::max(1, (search_budget_ - r_.runs_used) / per_point_);
+    const int max_eval = std::max(1, (search_budget() - r_.runs_used) / per_point_);
     std::vector<double> start(static_cast<std::size_t>(k_), 0.0);
     if (!o_.start.empty()) start = to_coded(spec_.free, o_.start);
     else if (!r_.best.empty()) start = to_coded(spec_.free, r_.best);
@@ -490,13 +528,6 @@ class Loop {
   // seed by the mean misfit per packing over the design's seeds and it.
   void choose_among_finalists() {
     if (o_.finalists.empty() || cancelled()) return;
-    const auto same = [&](const std::vector<double>& a, const std::vector<double>& b) {
-      if (a.size() != b.size()) return false;
-      const auto ca = to_coded(spec_.free, a), cb = to_coded(spec_.free, b);
-      for (std::size_t i = 0; i < ca.size(); ++i)
-        if (std::abs(ca[i] - cb[i]) > 1e-9) return false;
-      return true;
-    };
     struct Contender {
       std::vector<double> values;
       std::vector<TestRun> runs;  // at the design's seeds
@@ -504,15 +535,26 @@ class Loop {
       std::string name;           // for the note
     };
     std::vector<Contender> contenders{{r_.best, r_.best_runs, r_.best_misfit, "the search's best"}};
+    std::string beyond;
     for (std::size_t f = 0; f < o_.finalists.size(); ++f) {
       const auto& v = o_.finalists[f];
-      if (std::any_of(contenders.begin(), contenders.end(), [&](const Contender& c) { return same(c.values, v); }))
+      if (std::any_of(contenders.begin(), contenders.end(), [&](const Contender& c) { return same_point(c.values, v); }))
         continue;
-      for (const auto& e : r_.history)
-        if (e.fidelity == Fidelity::high && std::isfinite(e.misfit) && e.origin != "replicate" && same(e.values, v)) {
-          contenders.push_back({e.values, e.runs, e.misfit, fmt::format("finalist {}", f + 1)});
-          break;
-        }
+      const Evaluation* e = finalist_evaluation(v);
+      if (!e || !std::isfinite(e->misfit)) continue;
+      if (!finalist_in_contention(v)) {
+        beyond += fmt::format("{}finalist {} {:.4f}", beyond.empty() ? "" : ", ", f + 1, e->misfit);
+        continue;
+      }
+      contenders.push_back({e->values, e->runs, e->misfit, fmt::format("finalist {}", f + 1)});
+    }
+    if (!beyond.empty()) {
+      const std::string note = fmt::format(
+          "not run at the selection seed, more than {:.4f} above the search's best {:.4f} (CalibrateOptions::"
+          "finalist_margin): {}",
+          o_.finalist_margin, r_.best_misfit, beyond);
+      r_.notes.push_back(note);
+      log(note);
     }
     if (contenders.size() < 2) return;
     std::vector<std::vector<double>> points;
@@ -779,7 +821,7 @@ class Loop {
   const CalibrateOptions& o_;
   int k_;
   std::vector<int> fitted_, holdout_;
-  int per_point_ = 1, replicate_cost_ = 0, holdout_cost_ = 0, selection_cost_ = 0, search_budget_ = 0;
+  int per_point_ = 1, replicate_cost_ = 0, holdout_cost_ = 0;
   RunParticleSteps cost_;
   int searches_ = 0;  // searches begun: the first, then one after each widening
   CalibrationResult r_;

@@ -73,6 +73,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -375,6 +376,16 @@ struct CalibrateOptions {
   // the lowest misfit over both is the answer. The replicate packings then
   // judge that answer alone.
   std::vector<std::vector<double>> finalists;
+  // A finalist whose misfit at the design's seeds is more than this above
+  // the search's best there cannot win that choice, and is not run again:
+  // its selection runs go back to the search. A diagnosis passes its
+  // packing quantile Q: by the triangle inequality a contender's misfit
+  // moves from one packing to another by at most the misfit between the
+  // two packings (at most Q, at the packing quantile's level), so the
+  // finalist's mean over both packings can be the lower only if it is less
+  // than Q worse at the first (a gap D needs D - 2Q < -D). Infinite: every
+  // finalist is run.
+  double finalist_margin = std::numeric_limits<double>::infinity();
   // The runs' final axial strain (the base spec's): the surrogate's strain
   // grids end at the smaller of it and each recording's last strain.
   double final_axial_strain = 0.15;

@@ -737,6 +737,10 @@ class Driver {
         copts.initial_points.push_back(x);
       }
       copts.finalists = joint;
+      // A finalist more than Q above the search's best at the design's seed
+      // cannot win the choice (CalibrateOptions::finalist_margin); its runs
+      // go to the search instead.
+      copts.finalist_margin = r_.packing_quantile;
       for (std::size_t j = base_.free.size(); j < sc.free.size(); ++j)
         for (double t : {-0.5, 0.0, 0.5}) {
           auto xc = calibration::to_coded(base_.free, r_.base.best);

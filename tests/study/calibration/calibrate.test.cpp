@@ -578,6 +578,42 @@ TEST_CASE("finalists compete with the search's luckiest point at a packing none 
     CHECK(replicate->values[0] == Approx(truth[0]).margin(1e-9));
     CHECK(r.runs_used <= spec.budget_runs);
   }
+  SECTION("a finalist beyond the margin of the search's best is not run again and its runs go to the search") {
+    const std::vector<double> far{0.25, 300.0, 0.05};
+    o.initial_points.push_back(far);  // evaluated first, as a diagnosis's joint fits are
+    o.finalists = {far};
+    const auto search_points = [](const CalibrationResult& r) {
+      return std::count_if(r.history.begin(), r.history.end(), [](const Evaluation& e) {
+        return e.origin != "selection" && e.origin != "replicate" && e.origin != "given";
+      });
+    };
+    const auto every = calibrate(spec, {1}, ev, o);  // no margin: the far finalist is run
+    CHECK(std::any_of(every.history.begin(), every.history.end(),
+                      [](const Evaluation& e) { return e.origin == "selection"; }));
+    o.finalist_margin = 0.01;
+    const auto r = calibrate(spec, {1}, ev, o);
+    REQUIRE_FALSE(r.best.empty());
+    const auto far_eval = std::find_if(r.history.begin(), r.history.end(),
+                                       [&](const Evaluation& e) { return std::abs(e.values[0] - far[0]) < 1e-9; });
+    REQUIRE(far_eval != r.history.end());
+    REQUIRE(far_eval->misfit > r.best_misfit + 0.01);  // the premise: it is beyond the margin
+    CHECK(std::none_of(r.history.begin(), r.history.end(), [](const Evaluation& e) { return e.origin == "selection"; }));
+    CHECK(std::any_of(r.notes.begin(), r.notes.end(), [](const std::string& n) {
+      return n.find("not run at the selection seed") != std::string::npos && n.find("finalist 1") != std::string::npos;
+    }));
+    CHECK(r.runs_used <= spec.budget_runs);
+    // On a budget that ends both searches, the runs the far finalist did not
+    // take go to search points.
+    spec.budget_runs = 24;
+    o.finalist_margin = std::numeric_limits<double>::infinity();
+    const auto tight_every = calibrate(spec, {1}, ev, o);
+    o.finalist_margin = 0.01;
+    const auto tight = calibrate(spec, {1}, ev, o);
+    INFO(tight_every.stop_reason << " / " << tight.stop_reason);
+    REQUIRE(tight_every.stop_reason.find("budget") != std::string::npos);
+    REQUIRE(tight.stop_reason.find("budget") != std::string::npos);
+    CHECK(search_points(tight) > search_points(tight_every));
+  }
   SECTION("a finalist that is the search's best costs no selection run") {
     o.initial_points = {truth};
     o.finalists = {truth};
