@@ -28,7 +28,7 @@ struct ShearRow {
   double middle_volumetric_strain = 0.0;
   double middle_radial_strain = 0.0;
   double sigma1_kPa = 0.0;            // platen stress on the current cross-section
-  double sigma3_kPa = 0.0;            // mean lateral stress measured on the walls
+  double sigma3_kPa = 0.0;            // stress on the servo-controlled lateral walls (TriaxialCell::confining_stress)
   double deviator_kPa = 0.0;          // q = sigma1 - sigma3
   double middle_deviator_kPa = 0.0;   // q of the Love-Weber stress of the middle part
   double middle_mean_stress_kPa = 0.0;

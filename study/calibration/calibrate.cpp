@@ -87,6 +87,7 @@ class Loop {
       : spec_(spec), seeds_(seeds), ev_(ev), o_(o), k_(static_cast<int>(spec.free.size())), cost_(o.run_particle_steps) {
     if (spec.budget_particle_steps && !cost_)
       throw engine::InputError("calibration.budget_particle_steps: no cost model of the runs to hold it to");
+    if (o.finalist_margin < 0.0) throw engine::InputError("CalibrateOptions::finalist_margin must not be negative");
     for (std::size_t i = 0; i < spec.targets.size(); ++i)
       (spec.targets[i].held_out ? holdout_ : fitted_).push_back(static_cast<int>(i));
     per_point_ = static_cast<int>(fitted_.size() * seeds_.size());
@@ -137,28 +138,38 @@ class Loop {
   const Evaluation* finalist_evaluation(const std::vector<double>& v) const {
     const Evaluation* any = nullptr;
     for (const auto& e : r_.history) {
-      if (e.fidelity != Fidelity::high || e.origin == "replicate" || e.origin == "selection" || !same_point(e.values, v))
+      if (e.fidelity != Fidelity::high || e.origin == "replicate" || e.origin == "selection" ||
+          e.origin == "held-out" || !same_point(e.values, v))
         continue;
       if (std::isfinite(e.misfit)) return &e;
       if (!any) any = &e;
     }
     return any;
   }
-  // Still able to win the choice: not the search's best itself, not
-  // failed, and not evaluated yet or within finalist_margin of the best.
-  // The best only improves, so a finalist out stays out.
-  bool finalist_in_contention(const std::vector<double>& v) const {
-    if (!r_.best.empty() && same_point(r_.best, v)) return false;
-    const Evaluation* e = finalist_evaluation(v);
-    if (!e) return true;
-    if (!std::isfinite(e->misfit)) return false;
-    return r_.best.empty() || !(e->misfit > r_.best_misfit + o_.finalist_margin);
+  // Marks out, for good, each finalist that failed or whose mean misfit
+  // per packing (the choice's measure) is more than finalist_margin above
+  // the search's best's; called whenever the best may have changed. Out
+  // for good, so the reserve below never grows back once the search has
+  // spent what it released.
+  void rule_out_finalists() {
+    finalist_out_.resize(o_.finalists.size(), false);
+    if (r_.best.empty()) return;
+    const double best = mean_per_seed_misfit(r_.best_runs);
+    for (std::size_t f = 0; f < o_.finalists.size(); ++f) {
+      if (finalist_out_[f]) continue;
+      const Evaluation* e = finalist_evaluation(o_.finalists[f]);
+      if (!e) continue;
+      finalist_out_[f] = !std::isfinite(e->misfit) || mean_per_seed_misfit(e->runs) > best + o_.finalist_margin;
+    }
   }
-  // The search's best and each finalist in contention, once each at the
-  // selection seed; nothing when none is.
+  bool finalist_ruled_out(std::size_t f) const { return f < finalist_out_.size() && finalist_out_[f]; }
+  // The search's best and each finalist not ruled out, once each at the
+  // selection seed; nothing when every finalist is out. A finalist that is
+  // the search's best for now still counts: a better point would bring it
+  // back into the choice.
   int selection_cost() const {
-    const auto alive = std::count_if(o_.finalists.begin(), o_.finalists.end(),
-                                     [&](const std::vector<double>& v) { return finalist_in_contention(v); });
+    long alive = 0;
+    for (std::size_t f = 0; f < o_.finalists.size(); ++f) alive += finalist_ruled_out(f) ? 0 : 1;
     return alive == 0 ? 0 : static_cast<int>((1 + alive) * static_cast<long>(fitted_.size()));
   }
   // The answer's replicates and held-out tests, and the choice among
@@ -247,6 +258,7 @@ class Loop {
       r_.best_runs = e.runs;
     }
     r_.history.push_back(std::move(e));
+    rule_out_finalists();
   }
 
   void evaluate(const std::vector<std::vector<double>>& coded, const std::string& origin,
@@ -542,8 +554,8 @@ class Loop {
         continue;
       const Evaluation* e = finalist_evaluation(v);
       if (!e || !std::isfinite(e->misfit)) continue;
-      if (!finalist_in_contention(v)) {
-        beyond += fmt::format("{}finalist {} {:.4f}", beyond.empty() ? "" : ", ", f + 1, e->misfit);
+      if (finalist_ruled_out(f)) {
+        beyond += fmt::format("{}finalist {} {:.4f}", beyond.empty() ? "" : ", ", f + 1, mean_per_seed_misfit(e->runs));
         continue;
       }
       contenders.push_back({e->values, e->runs, e->misfit, fmt::format("finalist {}", f + 1)});
@@ -552,7 +564,7 @@ class Loop {
       const std::string note = fmt::format(
           "not run at the selection seed, more than {:.4f} above the search's best {:.4f} (CalibrateOptions::"
           "finalist_margin): {}",
-          o_.finalist_margin, r_.best_misfit, beyond);
+          o_.finalist_margin, mean_per_seed_misfit(r_.best_runs), beyond);
       r_.notes.push_back(note);
       log(note);
     }
@@ -822,6 +834,7 @@ class Loop {
   int k_;
   std::vector<int> fitted_, holdout_;
   int per_point_ = 1, replicate_cost_ = 0, holdout_cost_ = 0;
+  std::vector<bool> finalist_out_;  // rule_out_finalists()
   RunParticleSteps cost_;
   int searches_ = 0;  // searches begun: the first, then one after each widening
   CalibrationResult r_;

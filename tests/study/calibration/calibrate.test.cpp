@@ -511,6 +511,13 @@ namespace {
 // At the design's seed (1) the "lucky" point's runs come out as the
 // truth's, as one packing's luck can make a wrong point look right; at any
 // other seed every point gives its own curves.
+bool same_values(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::abs(a[i] - b[i]) > 1e-9 * std::max(1.0, std::abs(a[i]))) return false;
+  return true;
+}
+
 class LuckyEvaluator final : public Evaluator {
  public:
   LuckyEvaluator(ModelEvaluator& inner, std::vector<double> lucky, std::vector<double> truth)
@@ -613,6 +620,29 @@ TEST_CASE("finalists compete with the search's luckiest point at a packing none 
     REQUIRE(tight_every.stop_reason.find("budget") != std::string::npos);
     REQUIRE(tight.stop_reason.find("budget") != std::string::npos);
     CHECK(search_points(tight) > search_points(tight_every));
+  }
+  SECTION("a finalist within the margin is run, also after it was the search's best for a while") {
+    // The finalist is the only given point: the search's best until the
+    // search finds better, then a contender again. Its selection runs stay
+    // reserved all along, so the choice is made, not skipped for want of
+    // budget, on a budget the search spends to the end.
+    const std::vector<double> near{0.56, 115.0, 0.26};
+    o.initial_points = {near};
+    o.finalists = {near};
+    o.finalist_margin = 10.0;
+    spec.budget_runs = 24;
+    const auto r = calibrate(spec, {1}, ev, o);
+    REQUIRE_FALSE(r.best.empty());
+    for (const auto& n : r.notes) UNSCOPED_INFO(n);
+    REQUIRE_FALSE(same_values(r.best, near));  // the premise: the search found better
+    CHECK(std::any_of(r.history.begin(), r.history.end(), [](const Evaluation& e) { return e.origin == "selection"; }));
+    CHECK(std::none_of(r.notes.begin(), r.notes.end(),
+                       [](const std::string& n) { return n.find("no budget left to choose") != std::string::npos; }));
+    CHECK(r.runs_used <= spec.budget_runs);
+  }
+  SECTION("a negative margin is refused") {
+    o.finalist_margin = -0.1;
+    CHECK_THROWS_AS(calibrate(spec, {1}, ev, o), triaxcal::engine::InputError);
   }
   SECTION("a finalist that is the search's best costs no selection run") {
     o.initial_points = {truth};
