@@ -48,6 +48,21 @@ void check_same_state_at_shear(const TriaxialResult& a, const TriaxialResult& b)
   CHECK(b.rows[0].deviator_kPa == a.rows[0].deviator_kPa);  // the first row is the state at shear
 }
 
+// A squat box (H/D = 1: the platens act on the whole specimen) of 400
+// spheres, global strains, one lateral wall per side.
+TriaxialSpec small_squat_box_spec(double final_axial_strain, int output_rows) {
+  TriaxialSpec s = small_dense_spec();
+  s.shape = SpecimenShape::box;
+  s.diameter = 0.012;
+  s.height = 0.012;
+  s.particle_count = 400;
+  s.final_axial_strain = final_axial_strain;
+  s.output_rows = output_rows;
+  s.measurement = StrainMeasurement::global;
+  s.lateral_rings = 1;
+  return s;
+}
+
 const TriaxialResult& dense_rough_result() {
   static const TriaxialResult r = run_triaxial_test(small_dense_spec());
   return r;
@@ -160,15 +175,7 @@ TEST_CASE("wall friction acts in shear only: a box consolidates as with smooth w
   // their friction carries; consolidation runs without it (both passes) and
   // shear starts with it. From one grown packing, the rough and the smooth
   // box come to shear in the same state bit for bit; only the shear differs.
-  TriaxialSpec smooth = small_dense_spec();
-  smooth.shape = SpecimenShape::box;
-  smooth.diameter = 0.012;
-  smooth.height = 0.012;  // H/D = 1: the platens act on the whole specimen
-  smooth.particle_count = 400;
-  smooth.final_axial_strain = 0.03;
-  smooth.output_rows = 10;
-  smooth.measurement = StrainMeasurement::global;
-  smooth.lateral_rings = 1;
+  TriaxialSpec smooth = small_squat_box_spec(0.03, 10);
   smooth.platen_friction = 0.0;
   TriaxialSpec rough = smooth;
   rough.platen_friction = 0.8;
@@ -191,15 +198,7 @@ TEST_CASE("sigma3 of a rough-platen box is the stress its servo walls hold and n
   // servo walls'), as in a laboratory and in LIGGGHTS' recordings; the four
   // walls' mean climbed 43 % above it on 8,000 spheres (bench/README.md),
   // and here, measured so, it read 110-113 kPa past 3 % axial strain.
-  TriaxialSpec s = small_dense_spec();
-  s.shape = SpecimenShape::box;
-  s.diameter = 0.012;
-  s.height = 0.012;
-  s.particle_count = 400;
-  s.final_axial_strain = 0.06;
-  s.output_rows = 12;
-  s.measurement = StrainMeasurement::global;
-  s.lateral_rings = 1;
+  TriaxialSpec s = small_squat_box_spec(0.06, 12);
   s.platen_friction = 0.8;
   const TriaxialResult r = run_triaxial_test(s);
   REQUIRE(r.rows.size() > 6);
