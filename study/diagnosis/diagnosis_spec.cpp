@@ -18,17 +18,17 @@ constexpr std::array kKeys{"candidates",       "budget_runs",         "leading",
 struct Threshold {
   const char* key;
   double DecisionRules::*field;
-  double lower, upper;  // open at the lower end when lower_open
-  bool lower_open;
+  double lower, upper;
+  bool lower_open, upper_open;  // an open end excludes the bound itself
 };
 constexpr std::array kThresholds{
-    Threshold{"min_score", &DecisionRules::min_score, 0.0, 1.0, false},
-    Threshold{"significance", &DecisionRules::significance, 0.0, 0.5, true},
-    Threshold{"packing_quantile", &DecisionRules::packing_quantile, 0.5, 1.0, true},
-    Threshold{"min_relative_gain", &DecisionRules::min_relative_gain, 0.0, 1.0, false},
-    Threshold{"min_strength", &DecisionRules::min_strength, 0.0, 10.0, false},
-    Threshold{"signature_share", &DecisionRules::signature_share, 0.0, 1.0, true},
-    Threshold{"plausibility_pressure_kPa", &DecisionRules::plausibility_pressure_kPa, 0.0, 1.0e5, true},
+    Threshold{"min_score", &DecisionRules::min_score, 0.0, 1.0, false, false},
+    Threshold{"significance", &DecisionRules::significance, 0.0, 0.5, true, false},
+    Threshold{"packing_quantile", &DecisionRules::packing_quantile, 0.5, 1.0, true, true},
+    Threshold{"min_relative_gain", &DecisionRules::min_relative_gain, 0.0, 1.0, false, false},
+    Threshold{"min_strength", &DecisionRules::min_strength, 0.0, 10.0, false, false},
+    Threshold{"signature_share", &DecisionRules::signature_share, 0.0, 1.0, true, false},
+    Threshold{"plausibility_pressure_kPa", &DecisionRules::plausibility_pressure_kPa, 0.0, 1.0e5, true, false},
 };
 
 }  // namespace
@@ -77,9 +77,11 @@ DiagnosisSpec read_diagnosis_spec(const Design& design) {
       const auto t = std::find_if(kThresholds.begin(), kThresholds.end(), [&](const Threshold& x) { return x.key == key; });
       const auto x = detail::number_of(v);
       const bool above = x && (t->lower_open ? *x > t->lower : *x >= t->lower);
-      if (!x || !above || *x > t->upper)
-        where.fail(v.source(), fmt::format("diagnosis.{}: {} must be a number in {}{:g}, {:g}]", key,
-                                           detail::value_text(v), t->lower_open ? "(" : "[", t->lower, t->upper));
+      const bool below = x && (t->upper_open ? *x < t->upper : *x <= t->upper);
+      if (!x || !above || !below)
+        where.fail(v.source(), fmt::format("diagnosis.{}: {} must be a number in {}{:g}, {:g}{}", key,
+                                           detail::value_text(v), t->lower_open ? "(" : "[", t->lower, t->upper,
+                                           t->upper_open ? ")" : "]"));
       s.rules.*(t->field) = *x;
     }
   }

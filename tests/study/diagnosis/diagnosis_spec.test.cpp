@@ -63,6 +63,12 @@ TEST_CASE("[diagnosis] refuses a material class, a seed count or a threshold it 
                     Catch::Contains("significance"));
   CHECK_THROWS_WITH(diagnosis::read_diagnosis_spec(design_with("[diagnosis]\npacking_quantile = 1.5\n")),
                     Catch::Contains("packing_quantile"));
+  // The chi-squared quantile at 1 is infinite: every diagnosis would read
+  // "no packing scatter measured".
+  CHECK_THROWS_WITH(diagnosis::read_diagnosis_spec(design_with("[diagnosis]\npacking_quantile = 1.0\n")),
+                    Catch::Contains("packing_quantile") && Catch::Contains("(0.5, 1)"));
+  CHECK(diagnosis::read_diagnosis_spec(design_with("[diagnosis]\npacking_quantile = 0.999\n")).rules.packing_quantile ==
+        0.999);
   CHECK_THROWS_WITH(diagnosis::read_diagnosis_spec(design_with("[diagnosis]\nnone_ratio = 0.8\n")),
                     Catch::Contains("diagnosis.none_ratio"));
 }
