@@ -179,19 +179,8 @@ class Driver {
       r_.material_class_source = "design";
       return;
     }
-    std::set<std::string> named;
-    for (int t : fitted_) {
-      const auto& h = base_.targets[static_cast<std::size_t>(t)].header;
-      if (const auto it = h.find("material_class"); it != h.end()) named.insert(it->second);
-    }
     r_.material_class_source = "not declared";
-    if (named.size() > 1) {
-      r_.notes.push_back("the recordings' material_class headers disagree: the class is taken as unknown");
-    } else if (named.size() == 1) {
-      const auto c = material_class_from(*named.begin());
-      if (!c)
-        throw engine::InputError(fmt::format("{}: recording header material_class: {} is not a material class ({})",
-                                             d_.path, *named.begin(), material_class_names()));
+    if (const auto c = material_class_of_recordings(base_.targets, fitted_)) {
       r_.material_class = *c;
       r_.material_class_source = "recordings";
     }

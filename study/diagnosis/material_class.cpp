@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include "engine/core/errors.hpp"
+
 #include <array>
 #include <cmath>
 #include <limits>
@@ -98,6 +100,29 @@ double largest_deviator_at_failure_kPa(MaterialClass c, double sigma3_kPa, doubl
   const double phi = (phi_cs_deg + kLargestPeakExcessDeg) * std::numbers::pi / 180.0;
   const double n = (1.0 + std::sin(phi)) / (1.0 - std::sin(phi));
   return sigma3_kPa * (n - 1.0) + 2.0 * cohesion * std::sqrt(n);
+}
+
+std::optional<MaterialClass> material_class_of_recordings(const std::vector<calibration::Target>& targets,
+                                                          const std::vector<int>& fitted) {
+  std::optional<MaterialClass> found;
+  std::string found_in;
+  for (int t : fitted) {
+    const auto& target = targets.at(static_cast<std::size_t>(t));
+    const auto it = target.header.find("material_class");
+    if (it == target.header.end()) continue;
+    const auto c = material_class_from(it->second);
+    if (!c)
+      throw engine::InputError(fmt::format("{}: header material_class: {} is not a material class ({})", target.source,
+                                           it->second, material_class_names()));
+    if (found && *found != *c)
+      throw engine::InputError(fmt::format(
+          "{}: header material_class: {} disagrees with {} in {}: the recordings of one diagnosis are of one "
+          "material (or set [diagnosis] material_class)",
+          target.source, it->second, to_string(*found), found_in));
+    if (!found) found_in = target.source;
+    found = c;
+  }
+  return found;
 }
 
 }  // namespace triaxcal::study::diagnosis

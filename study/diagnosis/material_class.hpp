@@ -39,6 +39,14 @@ std::optional<MaterialClass> material_class_from(std::string_view name);
 // The names, comma separated, for messages.
 std::string material_class_names();
 
+// The class the recordings declare in their `# material_class:` headers:
+// nullopt when none does. Throws engine::InputError naming the recording
+// when a header is not a class, and naming the recordings and their classes
+// when they disagree (one specimen material per diagnosis: a class taken as
+// unknown would silently switch the plausibility test off).
+std::optional<MaterialClass> material_class_of_recordings(const std::vector<calibration::Target>& targets,
+                                                          const std::vector<int>& fitted);
+
 // The effective-stress intercept c' (kPa) a material of the class can show,
 // infinite where the class sets no limit (cemented_sand, unknown); with its
 // source in words.

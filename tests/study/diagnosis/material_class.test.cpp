@@ -59,3 +59,28 @@ TEST_CASE("the largest deviator at failure a class allows at low pressure", "[di
   for (const auto k : {MaterialClass::saturated_sand, MaterialClass::moist_sand, MaterialClass::clay})
     CHECK_FALSE(apparent_cohesion_limit(k).source.empty());
 }
+
+TEST_CASE("the recordings declare one class or a clear error names the recording at fault", "[diagnosis][plausibility]") {
+  using triaxcal::study::calibration::Target;
+  const auto recording = [](std::string source, std::string declared) {
+    Target t;
+    t.source = std::move(source);
+    if (!declared.empty()) t.header["material_class"] = std::move(declared);
+    return t;
+  };
+  const std::vector<Target> agreeing = {recording("a.csv", "dry_sand"), recording("b.csv", ""),
+                                        recording("c.csv", "dry_sand")};
+  CHECK(material_class_of_recordings(agreeing, {0, 1, 2}) == MaterialClass::dry_sand);
+  CHECK_FALSE(material_class_of_recordings(agreeing, {1}).has_value());
+
+  const std::vector<Target> disagreeing = {recording("a.csv", "dry_sand"), recording("b.csv", "clay")};
+  // Only the fitted tests count: b.csv is not fitted here.
+  CHECK(material_class_of_recordings(disagreeing, {0}) == MaterialClass::dry_sand);
+  CHECK_THROWS_WITH(material_class_of_recordings(disagreeing, {0, 1}),
+                    Catch::Contains("b.csv") && Catch::Contains("clay") && Catch::Contains("a.csv") &&
+                        Catch::Contains("dry_sand"));
+
+  const std::vector<Target> misspelt = {recording("a.csv", "dry_sand"), recording("b.csv", "sandy")};
+  CHECK_THROWS_WITH(material_class_of_recordings(misspelt, {0, 1}),
+                    Catch::Contains("b.csv") && Catch::Contains("sandy") && Catch::Contains("saturated_sand"));
+}
