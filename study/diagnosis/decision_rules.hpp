@@ -24,7 +24,7 @@ namespace triaxcal::study::diagnosis {
 inline constexpr const char* kAnswerNone = "none";
 inline constexpr const char* kAnswerUnexplained = "unexplained";
 
-// Read from [diagnosis] (diagnose.hpp); defaults and where each comes from.
+// Read from [diagnosis] (diagnosis_spec.hpp); defaults and where each comes from.
 struct DecisionRules {
   // One-sided significance level of the paired t test on the gain (and the
   // tail of the plausibility margin): the conventional 5 %, a first

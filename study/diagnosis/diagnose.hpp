@@ -50,7 +50,8 @@ struct RankedCandidate {
   std::string evidence;        // in words, with the numbers
   std::string not_applicable;  // why it was not considered (score 0)
   bool recalibrated = false;
-  double misfit_after = -1.0;  // verified misfit with it modelled (< 0: not re-calibrated)
+  double misfit_after = -1.0;  // m1: mean over the replicate packings with it modelled (best verified where none
+                               // is complete; < 0: not re-calibrated)
   double aic_change = 0.0;     // AIC(candidate) - AIC(base)
   std::vector<std::pair<std::string, double>> parameters;  // its calibrated values (base + own), when re-calibrated
   std::vector<std::string> on_bound;  // of those, the keys on a bound (calibration::keys_on_bound)
@@ -97,13 +98,15 @@ struct DiagnosisResult {
   std::vector<std::string> base_on_bound;  // keys of the final base answer on a bound (calibration::keys_on_bound)
   // Values of the base answer and of the chosen candidate's answer that no
   // material of the parameter table's kind has (its physical range): said
-  // in the conclusion, whatever the answer; they do not change it.
+  // in the conclusion, whatever the answer; where the class's grains are
+  // the table's and the whole valley lies beyond the range, they decide it
+  // (docs/diagnosis.md, "Values no grain of the class has").
   std::vector<calibration::BeyondPhysicalRange> base_beyond_physical_range;
   std::vector<calibration::BeyondPhysicalRange> chosen_beyond_physical_range;
   std::optional<calibration::CalibrationResult> chosen;  // the chosen candidate's calibration
   std::vector<RankedCandidate> ranking;  // by score, highest first
   MismatchMap mismatch;                  // of the base answer
-  double rmse_before = 0.0;              // base verified misfit
+  double rmse_before = 0.0;              // base misfit, mean over the replicate packings (m0)
   double rmse_after = 0.0;               // chosen model's (= before when none or unexplained)
   double replicate_scatter = -1.0;
   int runs_used = 0;

@@ -44,8 +44,9 @@ DiagnosisArtifact diagnosis_artifact(const DiagnosisResult& r) {
   a.rmse_before = r.rmse_before;
   a.rmse_after = r.rmse_after;
   a.rmse_definition =
-      "the calibration's verified overall misfit: RMS over tests of the normalised RMSE of q/sigma3 and eps_v on a "
-      "common strain grid (calibration.json misfit.definition)";
+      "the mean over the replicate packings (packing.replicate_seeds) of the overall misfit: RMS over tests of the "
+      "normalised RMSE of q/sigma3 and eps_v on a common strain grid (calibration.json misfit.definition); the "
+      "calibration's best verified misfit only where no replicate packing's runs are complete";
   a.runs_used = r.runs_used;
   a.budget_exhausted = r.budget_exhausted;
   a.replicate_scatter = r.replicate_scatter;
