@@ -50,11 +50,16 @@ ReportResult write_diagnosis_report(const DiagnosisResult& r, const std::string&
   doc.body.paragraph("**" + plain_text(r.conclusion) + "**");
   doc.body.bullets(
       {"missing physics: `" + r.missing_physics + "`",
-       fmt::format("RMSE (verified overall misfit) before: {}, after: {}{}", num(r.rmse_before), num(r.rmse_after),
+       fmt::format("misfit (mean over the {} replicate packings) before: {}, after: {}{}", r.replicate_seeds,
+                   num(r.rmse_before), num(r.rmse_after),
                    r.rmse_before > 0 && study::diagnosis::find_candidate(r.missing_physics) != nullptr
                        ? fmt::format(" ({:.0f} % lower)", 100.0 * (1.0 - r.rmse_after / r.rmse_before))
                        : ""),
-       "replicate scatter (misfit between two packings of the base answer): " +
+       "packing quantile (the misfit a model that lacks nothing may reach): " +
+           (r.packing_quantile > 0 ? fmt::format("{} (scatter between two packings of the base answer {})",
+                                                 num(r.packing_quantile), num(r.packing_scatter))
+                                   : std::string("not measured")),
+       "the base calibration's own replicate scatter: " +
            (r.replicate_scatter >= 0 ? num(r.replicate_scatter) : std::string("not measured")),
        fmt::format("DEM runs used: {}{}", r.runs_used,
                    r.budget_exhausted ? " (the budget ran out before every leading candidate was modelled)" : "")});
