@@ -10,8 +10,10 @@ set key top left
 set ylabel 'volumetric strain {/Symbol e}_v (%), contraction +'
 plot 'diagnosis_fit_eps_v.dat' index 0 using 1:3 with points pt 7 ps 0.5 lc rgb '#1f77b4' title '50 kPa, recorded', \
      'diagnosis_fit_eps_v.dat' index 1 using 1:3 with lines lw 2 dt 2 lc rgb '#1f77b4' title '50 kPa, before', \
-     'diagnosis_fit_eps_v.dat' index 2 using 1:3 with points pt 7 ps 0.5 lc rgb '#d62728' title '200 kPa, recorded', \
-     'diagnosis_fit_eps_v.dat' index 3 using 1:3 with lines lw 2 dt 2 lc rgb '#d62728' title '200 kPa, before'
+     'diagnosis_fit_eps_v.dat' index 2 using 1:3 with lines lw 2 dt 1 lc rgb '#1f77b4' title '50 kPa, best partial: cohesion', \
+     'diagnosis_fit_eps_v.dat' index 3 using 1:3 with points pt 7 ps 0.5 lc rgb '#d62728' title '200 kPa, recorded', \
+     'diagnosis_fit_eps_v.dat' index 4 using 1:3 with lines lw 2 dt 2 lc rgb '#d62728' title '200 kPa, before', \
+     'diagnosis_fit_eps_v.dat' index 5 using 1:3 with lines lw 2 dt 1 lc rgb '#d62728' title '200 kPa, best partial: cohesion'
 unset output
 set terminal pngcairo size 800,600 enhanced font 'Sans,10'
 set output 'diagnosis_fit_eps_v.png'
@@ -24,8 +26,10 @@ set key top left
 set ylabel 'volumetric strain {/Symbol e}_v (%), contraction +'
 plot 'diagnosis_fit_eps_v.dat' index 0 using 1:3 with points pt 7 ps 0.5 lc rgb '#1f77b4' title '50 kPa, recorded', \
      'diagnosis_fit_eps_v.dat' index 1 using 1:3 with lines lw 2 dt 2 lc rgb '#1f77b4' title '50 kPa, before', \
-     'diagnosis_fit_eps_v.dat' index 2 using 1:3 with points pt 7 ps 0.5 lc rgb '#d62728' title '200 kPa, recorded', \
-     'diagnosis_fit_eps_v.dat' index 3 using 1:3 with lines lw 2 dt 2 lc rgb '#d62728' title '200 kPa, before'
+     'diagnosis_fit_eps_v.dat' index 2 using 1:3 with lines lw 2 dt 1 lc rgb '#1f77b4' title '50 kPa, best partial: cohesion', \
+     'diagnosis_fit_eps_v.dat' index 3 using 1:3 with points pt 7 ps 0.5 lc rgb '#d62728' title '200 kPa, recorded', \
+     'diagnosis_fit_eps_v.dat' index 4 using 1:3 with lines lw 2 dt 2 lc rgb '#d62728' title '200 kPa, before', \
+     'diagnosis_fit_eps_v.dat' index 5 using 1:3 with lines lw 2 dt 1 lc rgb '#d62728' title '200 kPa, best partial: cohesion'
 unset output
 set terminal pdfcairo size 3.40in,2.55in enhanced font 'Sans,8' linewidth 1
 set output 'diagnosis_fit_eps_v.pdf'
@@ -38,6 +42,8 @@ set key top left
 set ylabel 'volumetric strain {/Symbol e}_v (%), contraction +'
 plot 'diagnosis_fit_eps_v.dat' index 0 using 1:3 with points pt 7 ps 0.5 lc rgb '#1f77b4' title '50 kPa, recorded', \
      'diagnosis_fit_eps_v.dat' index 1 using 1:3 with lines lw 2 dt 2 lc rgb '#1f77b4' title '50 kPa, before', \
-     'diagnosis_fit_eps_v.dat' index 2 using 1:3 with points pt 7 ps 0.5 lc rgb '#d62728' title '200 kPa, recorded', \
-     'diagnosis_fit_eps_v.dat' index 3 using 1:3 with lines lw 2 dt 2 lc rgb '#d62728' title '200 kPa, before'
+     'diagnosis_fit_eps_v.dat' index 2 using 1:3 with lines lw 2 dt 1 lc rgb '#1f77b4' title '50 kPa, best partial: cohesion', \
+     'diagnosis_fit_eps_v.dat' index 3 using 1:3 with points pt 7 ps 0.5 lc rgb '#d62728' title '200 kPa, recorded', \
+     'diagnosis_fit_eps_v.dat' index 4 using 1:3 with lines lw 2 dt 2 lc rgb '#d62728' title '200 kPa, before', \
+     'diagnosis_fit_eps_v.dat' index 5 using 1:3 with lines lw 2 dt 1 lc rgb '#d62728' title '200 kPa, best partial: cohesion'
 unset output
